@@ -1,0 +1,39 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Finds and loads libridges.so with ctypes: RIDGES_LIBRARY, else the copy next to the add-on."""
+import ctypes
+import os
+
+LIBRARY_NAME = "libridges.so"
+ABI_VERSION = 1
+
+
+class LibraryError(RuntimeError):
+    """The native library is missing, cannot be loaded, or has another ABI version."""
+
+
+def candidate_paths():
+    env = os.environ.get("RIDGES_LIBRARY")
+    if env:
+        yield env
+    yield os.path.join(os.path.dirname(os.path.abspath(__file__)), LIBRARY_NAME)
+
+
+def load():
+    """Returns the loaded library, or raises LibraryError saying where it looked and why."""
+    tried = []
+    for path in candidate_paths():
+        if not os.path.isfile(path):
+            tried.append(f"{path}: not found")
+            continue
+        try:
+            lib = ctypes.CDLL(path)
+        except OSError as e:
+            tried.append(f"{path}: {e}")
+            continue
+        lib.ridges_abi_version.restype = ctypes.c_int
+        version = lib.ridges_abi_version()
+        if version != ABI_VERSION:
+            tried.append(f"{path}: ABI version {version}, this add-on needs {ABI_VERSION}")
+            continue
+        return lib
+    raise LibraryError("cannot load the Ridges native library; " + "; ".join(tried))

@@ -1,0 +1,29 @@
+# ridges_core: the C++ API (static, position independent), used by the CLI, the tests and the
+# shared library. libridges.so exports only the C ABI of include/ridges/ridges.h.
+add_library(ridges_core STATIC
+  src/box.cpp
+  src/knot_vector.cpp
+  src/coefficient_source.cpp
+  src/bspline_field.cpp
+  src/polynomial.cpp
+  src/monge_jet.cpp
+  src/surface_projection.cpp
+  src/sources/polynomial_field.cpp
+  src/sources/dense_grid.cpp
+  src/sources/bspline_model_file.cpp
+  src/sources/load_source.cpp)
+target_include_directories(ridges_core PUBLIC include)
+target_link_libraries(ridges_core PUBLIC Threads::Threads PRIVATE ridges_warnings)
+set_target_properties(ridges_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+add_library(ridges SHARED capi/ridges_c.cpp)
+target_link_libraries(ridges PRIVATE ridges_core ridges_warnings)
+target_compile_definitions(ridges PRIVATE RIDGES_VERSION_STRING="${PROJECT_VERSION}")
+set_target_properties(ridges PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  LINK_OPTIONS "-Wl,--exclude-libs,ALL;-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/exports.map"
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/exports.map)
+
+add_executable(ridges_cli cli/main.cpp cli/source_options.cpp cli/probe_command.cpp)
+target_link_libraries(ridges_cli PRIVATE ridges_core ridges CLI11::CLI11 nlohmann_json::nlohmann_json ridges_warnings)
+set_target_properties(ridges_cli PROPERTIES OUTPUT_NAME ridges
+  BUILD_RPATH "$<TARGET_FILE_DIR:ridges>")

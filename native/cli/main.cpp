@@ -1,0 +1,22 @@
+// The `ridges` command-line tool. Every failure prints "ridges: error: ..." and exits non-zero.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "probe_command.hpp"
+#include "ridges/ridges.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Ridges: principal-curvature ridges of smooth implicit surfaces"};
+  app.set_version_flag("--version", std::string(ridges_version_string()));
+  app.require_subcommand(1);
+  ridges::cli::add_probe_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "ridges: error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,82 @@
+#include "probe_command.hpp"
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "ridges/error.hpp"
+#include "ridges/monge_jet.hpp"
+#include "ridges/surface_projection.hpp"
+#include "source_options.hpp"
+
+namespace ridges::cli {
+
+namespace {
+
+struct ProbeOptions {
+  SourceOptions source;
+  std::string points_path;
+};
+
+// One "x y z" per line; blank lines and '#' comments are skipped.
+std::vector<Vec3> read_points(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot open points file");
+  std::vector<Vec3> points;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    std::istringstream words(line);
+    Vec3 p;
+    if (!(words >> p.x)) continue;
+    std::string extra;
+    if (!(words >> p.y >> p.z) || (words >> extra) || !is_finite(p))
+      throw Error(path + ":" + std::to_string(number) + ": expected three finite numbers 'x y z'");
+    points.push_back(p);
+  }
+  return points;
+}
+
+nlohmann::ordered_json to_json(Vec3 v) {
+  return {v.x, v.y, v.z};
+}
+
+void run_probe(const ProbeOptions& options) {
+  const LoadedSource source = load_source(options.source.spec());
+  const std::vector<Vec3> points = read_points(options.points_path);
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const ProjectionResult r = try_project_to_surface(source.surface, points[i]);
+    if (!r.point)
+      throw Error(options.points_path + ": point " + std::to_string(i + 1) + ": " + r.failure);
+    const MongeJet m = monge_jet_at(source.surface, *r.point);
+    out.push_back({{"position", to_json(*r.point)},
+                   {"normal", to_json(m.normal)},
+                   {"k1", m.k1},
+                   {"k2", m.k2},
+                   {"t1", to_json(m.t1)},
+                   {"t2", to_json(m.t2)},
+                   {"phi1", m.phi1},
+                   {"phi2", m.phi2},
+                   {"P1", m.P1},
+                   {"P2", m.P2},
+                   {"b", m.b},
+                   {"c", m.c}});
+  }
+  std::cout << out.dump(2) << '\n';
+}
+
+}  // namespace
+
+void add_probe_command(CLI::App& app) {
+  auto options = std::make_shared<ProbeOptions>();
+  CLI::App* probe = app.add_subcommand(
+      "probe", "Project points onto the surface and print their curvatures, directions and jets");
+  options->source.add_to(*probe);
+  probe->add_option("--points", options->points_path, "File with one 'x y z' per line")->required();
+  probe->callback([options] { run_probe(*options); });
+}
+
+}  // namespace ridges::cli

@@ -1,0 +1,37 @@
+// Where a B-spline field's coefficients come from. The evaluator only asks for small blocks, so a
+// dense array, a sparse OpenVDB tree or a generated function can all stand behind it.
+#pragma once
+
+#include <array>
+#include <vector>
+
+namespace ridges {
+
+using Index3 = std::array<int, 3>;
+
+class CoefficientSource {
+ public:
+  virtual ~CoefficientSource() = default;
+  // Number of coefficients along each axis.
+  virtual Index3 size() const = 0;
+  // Copies the block first .. first+count-1 (inside size()) into out, x fastest, then y, then z.
+  // Called concurrently from many threads: must not modify shared state.
+  virtual void gather(Index3 first, Index3 count, double* out) const = 0;
+};
+
+// Coefficients held in one dense array, x fastest.
+class DenseCoefficients final : public CoefficientSource {
+ public:
+  // Throws ridges::Error if values.size() != nx*ny*nz or any value is not finite.
+  DenseCoefficients(Index3 size, std::vector<double> values);
+
+  Index3 size() const override { return size_; }
+  void gather(Index3 first, Index3 count, double* out) const override;
+  const std::vector<double>& values() const { return values_; }
+
+ private:
+  Index3 size_;
+  std::vector<double> values_;
+};
+
+}  // namespace ridges

@@ -1,0 +1,33 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(ridges_tests
+  test_field_jet.cpp
+  test_bspline_field.cpp
+  test_polynomial.cpp
+  test_sources.cpp
+  test_monge_jet.cpp
+  test_grid_convergence.cpp)
+target_include_directories(ridges_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ridges_tests PRIVATE ridges_core GTest::gtest_main ridges_warnings)
+gtest_discover_tests(ridges_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
+
+add_executable(ridges_c_abi_test test_c_abi.c)
+target_link_libraries(ridges_c_abi_test PRIVATE ridges m ridges_warnings)
+target_include_directories(ridges_c_abi_test PRIVATE ${PROJECT_SOURCE_DIR}/native/include)
+add_test(NAME c_abi COMMAND ridges_c_abi_test)
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME cli COMMAND Python3::Interpreter -m unittest -v test_cli test_addon_loader
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+set(cli_env "RIDGES_CLI=$<TARGET_FILE:ridges_cli>;RIDGES_LIBRARY=$<TARGET_FILE:ridges>")
+if(RIDGES_SANITIZE)
+  # An unsanitized Python can only dlopen the sanitized library with the runtimes preloaded;
+  # Python's own allocations would then read as leaks, so leak checks are off for this test.
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+    OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so
+    OUTPUT_VARIABLE ubsan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  list(APPEND cli_env "LD_PRELOAD=${asan_runtime}:${ubsan_runtime}" "ASAN_OPTIONS=detect_leaks=0")
+endif()
+set_tests_properties(cli PROPERTIES ENVIRONMENT "${cli_env}")

@@ -1,0 +1,148 @@
+"""End-to-end tests of the `ridges` command line: output format, exit codes, messages."""
+import json
+import math
+import os
+import subprocess
+import tempfile
+import unittest
+
+CLI = os.environ.get("RIDGES_CLI", "build/bin/ridges")
+LIBRARY = os.environ.get("RIDGES_LIBRARY", "build/lib/libridges.so")
+SPHERE = ["--polynomial", "x^2+y^2+z^2-4", "--box", "-3", "3", "-3", "3", "-3", "3"]
+
+
+def run(*args):
+    return subprocess.run([CLI, *args], capture_output=True, text=True, timeout=120)
+
+
+class ProbeTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.points = os.path.join(self.tmp.name, "points.txt")
+        with open(self.points, "w") as f:
+            f.write("# a comment\n0.1 0.2 2.5\n\n-1 1 0.5\n")
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_sphere_prints_every_field_per_point(self):
+        r = run("probe", *SPHERE, "--points", self.points)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        out = json.loads(r.stdout)
+        self.assertEqual(len(out), 2)
+        keys = ["position", "normal", "k1", "k2", "t1", "t2", "phi1", "phi2", "P1", "P2", "b", "c"]
+        for p in out:
+            self.assertEqual(list(p.keys()), keys)
+            self.assertAlmostEqual(math.dist(p["position"], [0, 0, 0]), 2.0, places=12)
+            self.assertAlmostEqual(p["k1"], 0.5, places=12)
+            self.assertAlmostEqual(p["k2"], 0.5, places=12)
+            self.assertEqual(len(p["b"]), 4)
+            self.assertEqual(len(p["c"]), 5)
+            # interior normal points to the centre
+            d = sum(n * x for n, x in zip(p["normal"], p["position"]))
+            self.assertAlmostEqual(d, -2.0, places=12)
+
+    def test_interior_above_negates_curvatures(self):
+        r = run("probe", *SPHERE, "--interior", "above", "--points", self.points)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertAlmostEqual(json.loads(r.stdout)[0]["k1"], -0.5, places=12)
+
+    def test_iso_selects_another_level(self):
+        r = run("probe", *SPHERE, "--iso", "-3", "--points", self.points)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertAlmostEqual(json.loads(r.stdout)[0]["k1"], 1.0, places=12)
+
+    def test_bspline_model_file(self):
+        model = os.path.join(self.tmp.name, "cube.rbs")
+        # f = x on [0,1]^3 as a cubic: coefficients are the Greville abscissae (0, 1/3, 2/3, 1).
+        with open(model, "w") as f:
+            f.write("ridges-bspline 1\ndegree 3 3 3\ninterior above\n")
+            for axis in "xyz":
+                f.write(f"knots {axis} 0 0 0 0 1 1 1 1\n")
+            f.write("coefficients 4 4 4\n")
+            f.write(" ".join(str(i / 3) for _ in range(16) for i in range(4)) + "\n")
+        pts = os.path.join(self.tmp.name, "p.txt")
+        with open(pts, "w") as f:
+            f.write("0.2 0.5 0.5\n")
+        r = run("probe", model, "--iso", "0.5", "--points", pts)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        p = json.loads(r.stdout)[0]
+        self.assertAlmostEqual(p["position"][0], 0.5, places=12)
+        self.assertAlmostEqual(p["normal"][0], 1.0, places=12)  # interior f > 0.5 lies at +x
+        self.assertAlmostEqual(p["k1"], 0.0, places=12)
+
+
+class BadInputTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.points = os.path.join(self.tmp.name, "points.txt")
+        with open(self.points, "w") as f:
+            f.write("0.1 0.2 2.5\n")
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def assertFails(self, args, message):
+        r = run(*args)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn(message, r.stderr)
+        self.assertEqual(r.stdout.strip(), "")
+
+    def test_polynomial_that_does_not_parse_says_where(self):
+        self.assertFails(["probe", "--polynomial", "x^2+*y", "--box", "-1", "1", "-1", "1", "-1", "1",
+                          "--points", self.points], "column 5")
+
+    def test_box_of_zero_size(self):
+        self.assertFails(["probe", "--polynomial", "x^2+y^2+z^2-1", "--box", "-1", "1", "2", "2",
+                          "-1", "1", "--points", self.points], "zero or negative size along y")
+
+    def test_polynomial_degree_out_of_range(self):
+        self.assertFails(["probe", "--polynomial", "x^9-1", "--box", "-1", "1", "-1", "1", "-1", "1",
+                          "--points", self.points], "degree 9")
+
+    def test_file_that_is_not_a_model(self):
+        bad = os.path.join(self.tmp.name, "bad.rbs")
+        with open(bad, "w") as f:
+            f.write("solid cube\n")
+        self.assertFails(["probe", bad, "--points", self.points], "not a Ridges B-spline model")
+
+    def test_missing_and_unsupported_files(self):
+        self.assertFails(["probe", "/nonexistent.rbs", "--points", self.points], "no such file")
+        self.assertFails(["probe", self.points, "--points", self.points], "unsupported file type")
+
+    def test_point_that_does_not_project(self):
+        with open(self.points, "w") as f:
+            f.write("0.1 0.2 2.5\n0 0 0\n")
+        self.assertFails(["probe", *SPHERE, "--points", self.points], "point 2")
+
+    def test_malformed_points_file(self):
+        with open(self.points, "w") as f:
+            f.write("0.1 0.2\n")
+        self.assertFails(["probe", *SPHERE, "--points", self.points], ":1: expected three")
+
+    def test_no_source_and_two_sources(self):
+        self.assertFails(["probe", "--points", self.points], "exactly one source")
+        self.assertFails(["probe", "a.rbs", *SPHERE, "--points", self.points], "exactly one source")
+
+    def test_bad_interior_value(self):
+        r = run("probe", *SPHERE, "--interior", "inside", "--points", self.points)
+        self.assertNotEqual(r.returncode, 0)
+
+
+class LibraryTest(unittest.TestCase):
+    def test_only_the_c_abi_is_exported(self):
+        r = subprocess.run(["nm", "-D", "--defined-only", LIBRARY], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        names = [line.split()[-1] for line in r.stdout.splitlines() if line.strip()]
+        self.assertTrue(names)
+        self.assertEqual([n for n in names if not n.startswith("ridges_")], [])
+
+    def test_loads_with_ctypes(self):
+        import ctypes
+        lib = ctypes.CDLL(LIBRARY)
+        lib.ridges_abi_version.restype = ctypes.c_int
+        self.assertEqual(lib.ridges_abi_version(), 1)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,85 @@
+// Independent references for the geometry tests: closed forms and walks along lines of curvature.
+#pragma once
+
+#include <cmath>
+#include <memory>
+#include <random>
+#include <string>
+
+#include "ridges/monge_jet.hpp"
+#include "ridges/sources/polynomial_field.hpp"
+#include "ridges/surface.hpp"
+
+namespace ridges::test {
+
+// Surface of a polynomial given as text on a box.
+inline Surface polynomial_surface(const std::string& text, Box box, double iso = 0.0,
+                                  Interior interior = Interior::Below) {
+  return Surface{std::make_shared<BSplineField>(make_polynomial_field(parse_polynomial(text), box)),
+                 iso, interior};
+}
+
+inline Vec3 random_unit(std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0, 1);
+  for (;;) {
+    Vec3 v{n(rng), n(rng), n(rng)};
+    if (norm(v) > 1e-3) return normalized(v);
+  }
+}
+
+// Ellipsoid x^2/a^2 + y^2/b^2 + z^2/c^2 = 1 with interior normals (convex positive).
+struct Ellipsoid {
+  double a, b, c;
+
+  std::string polynomial() const {
+    return "x^2/" + std::to_string(a * a) + "+y^2/" + std::to_string(b * b) + "+z^2/" +
+           std::to_string(c * c) + "-1";
+  }
+  // The point of the surface on the ray from the centre along d.
+  Vec3 radial_point(Vec3 d) const {
+    const double s = std::sqrt(d.x * d.x / (a * a) + d.y * d.y / (b * b) + d.z * d.z / (c * c));
+    return (1.0 / s) * d;
+  }
+  double gaussian_curvature(Vec3 p) const {
+    const double h2 =
+        p.x * p.x / std::pow(a, 4) + p.y * p.y / std::pow(b, 4) + p.z * p.z / std::pow(c, 4);
+    return 1.0 / (a * a * b * b * c * c * h2 * h2);
+  }
+  double mean_curvature(Vec3 p) const {
+    const double h2 =
+        p.x * p.x / std::pow(a, 4) + p.y * p.y / std::pow(b, 4) + p.z * p.z / std::pow(c, 4);
+    return (a * a + b * b + c * c - dot(p, p)) / (2 * a * a * b * b * c * c * std::pow(h2, 1.5));
+  }
+};
+
+// Principal direction `which` (1 or 2) of the level set through x, oriented along `along`.
+inline Vec3 principal_direction(const Surface& s, Vec3 x, int which, Vec3 along) {
+  const MongeJet m = monge_jet_at(s, x);
+  Vec3 t = which == 1 ? m.t1 : m.t2;
+  return dot(t, along) < 0 ? -t : t;
+}
+
+// Walks arc length `distance` along the line of curvature `which` from p, starting along `dir`.
+// The principal direction field is tangent to every level set, so classical RK4 on it follows
+// the line of curvature to fourth order, with unit speed, staying on the surface.
+inline Vec3 walk_line_of_curvature(const Surface& s, Vec3 p, int which, Vec3 dir, double distance,
+                                   int steps = 16) {
+  const double h = distance / steps;
+  Vec3 x = p, heading = dir;
+  for (int i = 0; i < steps; ++i) {
+    const Vec3 k1 = principal_direction(s, x, which, heading);
+    const Vec3 k2 = principal_direction(s, x + 0.5 * h * k1, which, k1);
+    const Vec3 k3 = principal_direction(s, x + 0.5 * h * k2, which, k2);
+    const Vec3 k4 = principal_direction(s, x + h * k3, which, k3);
+    x = x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    heading = k4;
+  }
+  return x;
+}
+
+inline double curvature(const Surface& s, Vec3 x, int which) {
+  const MongeJet m = monge_jet_at(s, x);
+  return which == 1 ? m.k1 : m.k2;
+}
+
+}  // namespace ridges::test
