@@ -31,6 +31,7 @@ endif()
 find_package(Threads REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(TBB REQUIRED)
 
 add_subdirectory(native)
 

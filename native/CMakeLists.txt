@@ -11,9 +11,18 @@ add_library(ridges_core STATIC
   src/sources/polynomial_field.cpp
   src/sources/dense_grid.cpp
   src/sources/bspline_model_file.cpp
-  src/sources/load_source.cpp)
+  src/sources/load_source.cpp
+  src/extract/ridge_types.cpp
+  src/extract/ridge_jet.cpp
+  src/extract/umbilics.cpp
+  src/extract/segment_index.cpp
+  src/extract/surface_cells.cpp
+  src/extract/seeds.cpp
+  src/extract/ridge_tracer.cpp
+  src/extract/extract_ridges.cpp
+  src/io/result_files.cpp)
 target_include_directories(ridges_core PUBLIC include)
-target_link_libraries(ridges_core PUBLIC Threads::Threads PRIVATE ridges_warnings)
+target_link_libraries(ridges_core PUBLIC Threads::Threads TBB::tbb nlohmann_json::nlohmann_json PRIVATE ridges_warnings)
 set_target_properties(ridges_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 add_library(ridges SHARED capi/ridges_c.cpp)
@@ -23,7 +32,7 @@ set_target_properties(ridges PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_
   LINK_OPTIONS "-Wl,--exclude-libs,ALL;-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/exports.map"
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/exports.map)
 
-add_executable(ridges_cli cli/main.cpp cli/source_options.cpp cli/probe_command.cpp)
+add_executable(ridges_cli cli/main.cpp cli/source_options.cpp cli/probe_command.cpp cli/extract_command.cpp)
 target_link_libraries(ridges_cli PRIVATE ridges_core ridges CLI11::CLI11 nlohmann_json::nlohmann_json ridges_warnings)
 set_target_properties(ridges_cli PROPERTIES OUTPUT_NAME ridges
   BUILD_RPATH "$<TARGET_FILE_DIR:ridges>")

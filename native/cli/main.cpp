@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "extract_command.hpp"
 #include "probe_command.hpp"
 #include "ridges/ridges.h"
 
@@ -10,6 +11,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(ridges_version_string()));
   app.require_subcommand(1);
   ridges::cli::add_probe_command(app);
+  ridges::cli::add_extract_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,97 @@
+#include "extract_command.hpp"
+
+#include <iostream>
+#include <memory>
+
+#include "ridges/error.hpp"
+#include "ridges/extract/extract_ridges.hpp"
+#include "ridges/io/result_files.hpp"
+#include "source_options.hpp"
+
+namespace ridges::cli {
+
+namespace {
+
+struct ExtractCommandOptions {
+  SourceOptions source;
+  ExtractionOptions extraction;
+  std::string curvatures = "both";
+  std::string json_path, vtk_path, obj_path;
+};
+
+void run_extract(ExtractCommandOptions& o) {
+  // Every output path is checked before the work starts.
+  if (o.json_path.empty() && o.vtk_path.empty() && o.obj_path.empty())
+    throw Error("no output: give -o FILE.json, --vtk FILE or --obj FILE");
+  for (const std::string* p : {&o.json_path, &o.vtk_path, &o.obj_path})
+    if (!p->empty() && *p != "-") check_writable(*p);
+  o.extraction.max_ridges = o.curvatures != "min";
+  o.extraction.min_ridges = o.curvatures != "max";
+  const SourceSpec spec = o.source.spec();
+  const LoadedSource source = load_source(spec);
+  const ExtractionResult result = extract_ridges(source.surface, o.extraction);
+
+  Json src{{"kind", source.kind},
+           {"iso", source.surface.iso},
+           {"interior", source.surface.interior == Interior::Above ? "above" : "below"}};
+  if (!spec.path.empty()) src["path"] = spec.path;
+  if (!spec.polynomial.empty()) {
+    src["polynomial"] = spec.polynomial;
+    const Box& b = *spec.box;
+    src["box"] = {b.lo.x, b.hi.x, b.lo.y, b.hi.y, b.lo.z, b.hi.z};
+  }
+  const Box d = source.surface.field->domain();
+  src["domain"] = {d.lo.x, d.hi.x, d.lo.y, d.hi.y, d.lo.z, d.hi.z};
+  const ExtractionOptions& e = o.extraction;
+  Json params{{"curvatures", o.curvatures},     {"tolerance", e.tolerance},
+              {"max_step", e.max_step},         {"max_turn", e.max_turn},
+              {"seed_spacing", e.seed_spacing}, {"min_length", e.min_length},
+              {"min_strength", e.min_strength}, {"threads", result.stats.threads}};
+  if (!o.json_path.empty()) {
+    const std::string text = result_to_json(result, src, params).dump(1) + "\n";
+    if (o.json_path == "-")
+      std::cout << text;
+    else
+      write_text_file(o.json_path, text);
+  }
+  if (!o.vtk_path.empty()) write_text_file(o.vtk_path, result_to_vtk(result));
+  if (!o.obj_path.empty()) write_text_file(o.obj_path, result_to_obj(result));
+  std::size_t points = 0;
+  for (const Ridge& r : result.ridges) points += r.points.size();
+  std::cerr << "ridges: " << result.ridges.size() << " ridges (" << points << " points), "
+            << result.umbilics.size() << " umbilics in " << result.stats.seconds << " s\n";
+  for (const std::string& note : result.stats.notes) std::cerr << "ridges: note: " << note << '\n';
+}
+
+}  // namespace
+
+void add_extract_command(CLI::App& app) {
+  auto o = std::make_shared<ExtractCommandOptions>();
+  CLI::App* cmd = app.add_subcommand("extract", "Extract the ridges of the surface");
+  o->source.add_to(*cmd);
+  cmd->add_option("-o,--output", o->json_path, "Result JSON file ('-' for stdout)");
+  cmd->add_option("--vtk", o->vtk_path, "Also write legacy VTK polydata (ParaView)");
+  cmd->add_option("--obj", o->obj_path, "Also write OBJ polylines");
+  cmd->add_option("--curvatures", o->curvatures, "Which ridges: max, min or both")
+      ->check(CLI::IsMember({"max", "min", "both"}))
+      ->capture_default_str();
+  ExtractionOptions& e = o->extraction;
+  cmd->add_option("--tolerance", e.tolerance, "Residual tolerance (distance / domain diagonal)")
+      ->capture_default_str();
+  cmd->add_option("--max-step", e.max_step, "Largest step, fraction of the diagonal (0: auto)")
+      ->capture_default_str();
+  cmd->add_option("--max-turn", e.max_turn, "Largest turning per step, radians")
+      ->capture_default_str();
+  cmd->add_option("--seed-spacing", e.seed_spacing,
+                  "Seed sampling spacing, fraction of the diagonal (0: auto)")
+      ->capture_default_str();
+  cmd->add_option("--min-length", e.min_length,
+                  "Drop ridges shorter than this (fraction of diagonal)")
+      ->capture_default_str();
+  cmd->add_option("--min-strength", e.min_strength, "Drop ridges weaker than this")
+      ->capture_default_str();
+  cmd->add_option("--threads", e.threads, "Worker threads (0: all cores)")->capture_default_str();
+  cmd->callback([o] { run_extract(*o); });
+}
+
+}  // namespace ridges::cli

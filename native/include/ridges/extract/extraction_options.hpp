@@ -1,0 +1,29 @@
+// Parameters of an extraction. Every length is relative to the domain diagonal, so defaults work
+// for any scale.
+#pragma once
+
+#include <atomic>
+
+namespace ridges {
+
+struct ExtractionOptions {
+  bool max_ridges = true;  // trace ridges of k1
+  bool min_ridges = true;  // trace ridges of k2
+  // Every output point has residual |phi| / |grad_S phi| / diagonal below this.
+  double tolerance = 1e-6;
+  // Largest step along a ridge (0: automatic, the smaller of diagonal / 150 and one knot span).
+  double max_step = 0;
+  // Largest turning of the ridge tangent per step, radians: bounds the polyline's chord error.
+  double max_turn = 0.03;
+  // Spacing of the seed sampling (0: automatic, diagonal / 96 or one knot span if smaller).
+  double seed_spacing = 0;
+  // Ridges shorter than this (fraction of the diagonal) or weaker than min_strength are dropped.
+  double min_length = 0;
+  double min_strength = 0;
+  int max_points_per_ridge = 200000;
+  int threads = 0;  // 0: all cores
+  // Set from another thread to stop early; extract_ridges then throws ridges::Cancelled.
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+}  // namespace ridges

@@ -1,0 +1,37 @@
+// The ridge function of one curvature at a point: phi_i = <grad_S k_i, t_i>, its surface gradient,
+// P_i and the point's class. phi's sign follows t_i, so a caller that walks along a ridge passes
+// the previous t_i to keep one orientation.
+#pragma once
+
+#include "ridges/extract/ridge_types.hpp"
+#include "ridges/monge_jet.hpp"
+#include "ridges/surface.hpp"
+
+namespace ridges {
+
+struct RidgeJet {
+  Vec3 position;
+  MongeJet m;
+  Vec3 t;        // principal direction of this ridge's curvature, oriented as asked
+  double k = 0;  // this ridge's curvature, and the other one
+  double k_other = 0;
+  double phi = 0;  // derivative of k along t
+  Vec3 grad_phi;   // surface gradient of phi (a tangent vector, sign consistent with t)
+  double P = 0;    // P1 for max ridges, P2 for min ridges
+
+  double separation() const { return k - k_other; }  // k1 - k2 (>= 0) or k2 - k1 (<= 0)
+  PointClass point_class() const;
+  // |phi| / |grad_S phi|: distance to the ridge to first order.
+  double distance_estimate() const;
+};
+
+// The part that needs only the Monge jet at p: t, k, k_other, phi, P (grad_phi left zero).
+RidgeJet ridge_values(const MongeJet& m, Vec3 p, Curvature c, const Vec3* orient);
+
+// Full evaluation at p (on, or very near, the surface). The component of grad_phi along t is
+// analytic, P / (k_i - k_j); the one across it is a central difference of phi over +-fd_step
+// on the level sets through the offset points. False where the gradient of f vanishes.
+bool evaluate_ridge_jet(const Surface& s, Vec3 p, Curvature c, const Vec3* orient, double fd_step,
+                        RidgeJet& out);
+
+}  // namespace ridges

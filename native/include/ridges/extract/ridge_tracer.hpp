@@ -1,0 +1,61 @@
+// Tracing one ridge on the exact surface: predictor along the ridge tangent n x grad_S phi,
+// corrector by Newton steps on phi along grad_S phi, each point projected onto f = iso. The step
+// adapts to the ridge's turning; the trace ends where the ridge closes, reaches an umbilic, the
+// domain boundary or another ridge, or where it degenerates.
+#pragma once
+
+#include <atomic>
+#include <optional>
+#include <vector>
+
+#include "ridges/extract/ridge_jet.hpp"
+#include "ridges/extract/segment_index.hpp"
+
+namespace ridges {
+
+struct TraceSettings {
+  Curvature curvature = Curvature::Max;
+  double diagonal = 1;
+  double max_step = 0.01, min_step = 1e-5;
+  double max_turn = 0.03;          // radians per step
+  double tolerance = 1e-6;         // on the residual (distance / diagonal)
+  double fd_step = 1e-5;           // for the across-ridge derivative of phi
+  double umbilic_radius = 0.02;    // snap to an umbilic closer than this
+  double junction_radius = 0.001;  // another ridge closer than this ends the trace
+  int max_points = 200000;
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+class RidgeTracer {
+ public:
+  RidgeTracer(const Surface& s, const TraceSettings& settings, const std::vector<Umbilic>& umbilics,
+              const SegmentIndex& traced);
+
+  // Newton on phi from a point near the ridge; empty if it does not converge nearby.
+  std::optional<RidgeJet> correct(Vec3 start, Vec3 orient) const;
+
+  // Both ways from a ridge point; or, from an umbilic, one way along `direction`, the ridge then
+  // starting at the umbilic.
+  Ridge trace(const RidgeJet& seed, Vec3 direction, const Umbilic* from = nullptr) const;
+
+ private:
+  struct Half {
+    std::vector<RidgeJet> points;  // after the start
+    EndReason end = EndReason::Limit;
+    bool closed = false;
+    const Umbilic* umbilic = nullptr;  // reached at the end
+  };
+  Half trace_half(const RidgeJet& start, Vec3 direction, bool may_close, const Umbilic* from) const;
+  Vec3 tangent(const RidgeJet& r, Vec3 previous) const;
+
+  const Surface& s_;
+  TraceSettings o_;
+  const std::vector<Umbilic>& umbilics_;
+  const SegmentIndex& traced_;
+  Box domain_;
+};
+
+// Fills length, strength, sharpness (DESIGN.md section 6).
+void measure_ridge(Ridge& r, const std::vector<double>& sharpness_density, double diagonal);
+
+}  // namespace ridges

@@ -1,0 +1,49 @@
+// Seed points for tracing, found on a sampling of the surface. Each retained knot-span cell is
+// cut into sub-cells no wider than the seed spacing; where a sub-cell's corners straddle the
+// isovalue, the surface points on its edges are chained into the loop(s) where the surface
+// crosses the sub-cell's faces. Around each loop:
+//  - a sign change of phi_i between neighbours (t_i aligned) brackets a ridge: a crossing seed;
+//  - a half turn of t1 encloses an umbilic, refined by Newton;
+//  - a full turn of grad_S k_i encloses a critical point of k_i (a ridge point), refined by Newton.
+#pragma once
+
+#include <atomic>
+#include <vector>
+
+#include "ridges/extract/ridge_types.hpp"
+#include "ridges/extract/surface_cells.hpp"
+#include "ridges/surface.hpp"
+
+namespace ridges {
+
+struct SeedOptions {
+  double spacing = 0;  // sub-cell size
+  double diagonal = 1;
+  bool curvature[2] = {true, true};  // max, min
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+// Two surface points between which phi of `curvature` changes sign, t aligned to `orient`.
+struct CrossingSeed {
+  Curvature curvature;
+  Vec3 a, b;
+  Vec3 orient;
+  double phi_a, phi_b;
+};
+
+struct CriticalPointSeed {
+  Curvature curvature;
+  Vec3 position;
+};
+
+struct SeedSet {
+  std::vector<CrossingSeed> crossings;
+  std::vector<CriticalPointSeed> critical_points;
+  std::vector<Vec3> umbilics;  // refined, possibly repeated
+  long long sub_cells = 0, samples = 0, zero_gradient = 0, umbilic_like = 0;
+  long long ridge_everywhere[2] = {0, 0};  // samples where phi_i and its scale vanish together
+};
+
+SeedSet find_seeds(const Surface& s, const SurfaceCells& cells, const SeedOptions& options);
+
+}  // namespace ridges

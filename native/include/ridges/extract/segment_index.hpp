@@ -1,0 +1,34 @@
+// A uniform hash grid of polyline segments, for "is this point on an already traced ridge?".
+#pragma once
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "ridges/vec3.hpp"
+
+namespace ridges {
+
+class SegmentIndex {
+ public:
+  explicit SegmentIndex(double cell_size) : cell_(cell_size) {}
+
+  void add_polyline(const std::vector<Vec3>& points, int ridge_id);
+  // Distance from p to the nearest segment (of a ridge other than `exclude`), if below `radius`
+  // (radius <= cell size); otherwise a value >= radius.
+  double distance(Vec3 p, double radius, int exclude = -1) const;
+
+ private:
+  struct Segment {
+    Vec3 a, b;
+    int ridge;
+  };
+  std::int64_t key(std::int64_t i, std::int64_t j, std::int64_t k) const {
+    return (i * 73856093) ^ (j * 19349663) ^ (k * 83492791);
+  }
+  double cell_;
+  std::vector<Segment> segments_;
+  std::unordered_multimap<std::int64_t, int> cells_;
+};
+
+}  // namespace ridges

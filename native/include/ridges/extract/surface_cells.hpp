@@ -1,0 +1,22 @@
+// The knot-span cells that can hold the surface: those whose Bezier coefficients (which bound f on
+// the cell) straddle the isovalue. The paper's first optimisation; for real data it keeps a few
+// percent of the cells.
+#pragma once
+
+#include <atomic>
+#include <vector>
+
+#include "ridges/surface.hpp"
+
+namespace ridges {
+
+struct SurfaceCells {
+  std::vector<Index3> retained;  // in z, y, x order
+  long long total = 0;
+  double field_min = 0, field_max = 0;  // bounds of f over the whole domain
+};
+
+// Throws ridges::Error ("no surface at this isovalue") when no cell holds the surface.
+SurfaceCells find_surface_cells(const Surface& s, const std::atomic<bool>* cancel = nullptr);
+
+}  // namespace ridges

@@ -1,0 +1,221 @@
+#include "ridges/extract/ridge_tracer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ridges/extract/cancel.hpp"
+#include "ridges/surface_projection.hpp"
+
+namespace ridges {
+
+RidgeTracer::RidgeTracer(const Surface& s, const TraceSettings& settings,
+                         const std::vector<Umbilic>& umbilics, const SegmentIndex& traced)
+    : s_(s), o_(settings), umbilics_(umbilics), traced_(traced), domain_(s.field->domain()) {}
+
+std::optional<RidgeJet> RidgeTracer::correct(Vec3 start, Vec3 orient) const {
+  ProjectionResult pr = try_project_to_surface(s_, start);
+  if (!pr.point) return std::nullopt;
+  Vec3 q = *pr.point;
+  const double goal = 1e-3 * o_.tolerance * o_.diagonal;
+  RidgeJet r;
+  double last_distance = INFINITY;
+  for (int it = 0; it < 12; ++it) {
+    if (!evaluate_ridge_jet(s_, q, o_.curvature, &orient, o_.fd_step, r)) return std::nullopt;
+    const double d = r.distance_estimate();
+    if (d <= goal) return r;
+    // Converged as far as rounding allows.
+    if (d >= last_distance && d <= o_.tolerance * o_.diagonal) return r;
+    last_distance = d;
+    const Vec3 g = r.grad_phi;
+    const double gg = dot(g, g);
+    if (!(gg > 0) || d > 2 * o_.max_step) return std::nullopt;
+    pr = try_project_to_surface(s_, q - (r.phi / gg) * g);
+    if (!pr.point || !domain_.contains(*pr.point)) return std::nullopt;
+    q = *pr.point;
+    orient = r.t;
+    if (norm(q - start) > 3 * o_.max_step) return std::nullopt;
+  }
+  return r.distance_estimate() <= o_.tolerance * o_.diagonal ? std::optional<RidgeJet>(r)
+                                                             : std::nullopt;
+}
+
+Vec3 RidgeTracer::tangent(const RidgeJet& r, Vec3 previous) const {
+  Vec3 t = cross(r.m.normal, r.grad_phi);
+  const double len = norm(t);
+  if (!(len > 0)) return {};
+  t = (1.0 / len) * t;
+  return dot(t, previous) < 0 ? -t : t;
+}
+
+namespace {
+double angle_between(Vec3 a, Vec3 b) {
+  return std::atan2(norm(cross(a, b)), dot(a, b));
+}
+double point_segment_distance(Vec3 p, Vec3 a, Vec3 b) {
+  const Vec3 ab = b - a;
+  const double len2 = dot(ab, ab);
+  const double t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+  return norm(p - (a + t * ab));
+}
+}  // namespace
+
+RidgeTracer::Half RidgeTracer::trace_half(const RidgeJet& start, Vec3 direction, bool may_close,
+                                          const Umbilic* from) const {
+  Half half;
+  RidgeJet cur = start;
+  Vec3 heading = direction;
+  double h = 0.25 * o_.max_step;
+  double travelled = 0;
+  const double scale_floor = 1.0 / o_.diagonal;
+  for (;;) {
+    check_cancel(o_.cancel);
+    if (static_cast<int>(half.points.size()) >= o_.max_points) {
+      half.end = EndReason::Limit;
+      return half;
+    }
+    const Vec3 T = tangent(cur, heading);
+    if (norm(T) == 0) {
+      half.end = EndReason::Degenerate;
+      return half;
+    }
+    bool accepted = false, hit_boundary = false;
+    RidgeJet next;
+    Vec3 next_tangent;
+    double turn = 0;
+    while (h >= o_.min_step) {
+      const Vec3 guess = cur.position + h * T;
+      if (!domain_.contains(guess)) {
+        hit_boundary = true;
+        h *= 0.5;
+        continue;
+      }
+      std::optional<RidgeJet> r = correct(guess, cur.t);
+      if (!r) {
+        h *= 0.5;
+        continue;
+      }
+      const double step = norm(r->position - cur.position);
+      next_tangent = tangent(*r, T);
+      turn = angle_between(T, next_tangent);
+      if (step > 2 * h || step < 0.3 * h || norm(next_tangent) == 0 ||
+          (turn > o_.max_turn && h > 2 * o_.min_step)) {
+        h *= 0.5;
+        continue;
+      }
+      next = *r;
+      accepted = true;
+      break;
+    }
+    if (!accepted) {
+      half.end = hit_boundary ? EndReason::Boundary : EndReason::Degenerate;
+      return half;
+    }
+    travelled += norm(next.position - cur.position);
+
+    // An umbilic ahead ends the ridge there.
+    for (const Umbilic& u : umbilics_) {
+      if (&u == from && travelled < 2 * o_.umbilic_radius) continue;
+      if (point_segment_distance(u.position, cur.position, next.position) < o_.umbilic_radius ||
+          norm(next.position - u.position) < o_.umbilic_radius) {
+        RidgeJet at = next;
+        at.position = u.position;
+        at.k = at.k_other = u.k;
+        at.phi = 0;
+        half.points.push_back(at);
+        half.end = EndReason::Umbilic;
+        half.umbilic = &u;
+        return half;
+      }
+    }
+    // k1 = k2 away from any known umbilic: the ridge is not defined here.
+    const double scale = std::abs(next.k) + std::abs(next.k_other) + scale_floor;
+    if (std::abs(next.separation()) < 1e-6 * scale) {
+      half.end = EndReason::Degenerate;
+      return half;
+    }
+    // Back at the start: a closed ridge.
+    if (may_close && half.points.size() >= 3 &&
+        point_segment_distance(start.position, cur.position, next.position) < 0.25 * h) {
+      half.points.push_back(start);
+      half.closed = true;
+      half.end = EndReason::Closed;
+      return half;
+    }
+    half.points.push_back(next);
+    if (traced_.distance(next.position, o_.junction_radius) < o_.junction_radius) {
+      half.end = EndReason::Junction;
+      return half;
+    }
+    cur = next;
+    heading = next_tangent;
+    if (turn < o_.max_turn / 3) h = std::min(1.5 * h, o_.max_step);
+  }
+}
+
+Ridge RidgeTracer::trace(const RidgeJet& seed, Vec3 direction, const Umbilic* from) const {
+  std::vector<RidgeJet> jets;
+  Ridge ridge;
+  ridge.curvature = o_.curvature;
+  const Vec3 T0 = tangent(seed, direction);
+  const Vec3 start_direction = norm(T0) > 0 ? T0 : direction;
+  Half forward = trace_half(seed, start_direction, from == nullptr, from);
+  if (from) {
+    RidgeJet at = seed;
+    at.position = from->position;
+    at.k = at.k_other = from->k;
+    at.phi = 0;
+    jets.push_back(at);
+    jets.push_back(seed);
+    jets.insert(jets.end(), forward.points.begin(), forward.points.end());
+    ridge.ends[0] = EndReason::Umbilic;
+    ridge.ends[1] = forward.end;
+  } else if (forward.closed) {
+    jets.push_back(seed);
+    jets.insert(jets.end(), forward.points.begin(), forward.points.end());
+    ridge.closed = true;
+    ridge.ends[0] = ridge.ends[1] = EndReason::Closed;
+  } else {
+    Half backward = trace_half(seed, -start_direction, false, nullptr);
+    jets.assign(backward.points.rbegin(), backward.points.rend());
+    jets.push_back(seed);
+    jets.insert(jets.end(), forward.points.begin(), forward.points.end());
+    ridge.ends[0] = backward.end;
+    ridge.ends[1] = forward.end;
+  }
+  std::vector<double> sharpness_density;
+  for (const RidgeJet& j : jets) {
+    ridge.points.push_back(j.position);
+    ridge.point_class.push_back(j.point_class());
+    const bool max = o_.curvature == Curvature::Max;
+    ridge.k1.push_back(max ? j.k : j.k_other);
+    ridge.k2.push_back(max ? j.k_other : j.k);
+    const bool at_umbilic = j.k == j.k_other;
+    ridge.residual.push_back(at_umbilic ? 0.0 : j.distance_estimate() / o_.diagonal);
+    sharpness_density.push_back(at_umbilic ? NAN : std::abs(j.P / j.separation()));
+  }
+  // Umbilic end points take their neighbour's class and sharpness density.
+  for (std::size_t i = 0; i < jets.size(); ++i)
+    if (std::isnan(sharpness_density[i])) {
+      const std::size_t nb = i == 0 ? std::min<std::size_t>(1, jets.size() - 1) : i - 1;
+      sharpness_density[i] = std::isnan(sharpness_density[nb]) ? 0.0 : sharpness_density[nb];
+      ridge.point_class[i] = ridge.point_class[nb];
+    }
+  measure_ridge(ridge, sharpness_density, o_.diagonal);
+  return ridge;
+}
+
+void measure_ridge(Ridge& r, const std::vector<double>& sharpness_density, double diagonal) {
+  r.length = r.strength = r.sharpness = 0;
+  const bool max = r.curvature == Curvature::Max;
+  for (std::size_t i = 0; i + 1 < r.points.size(); ++i) {
+    const double ds = norm(r.points[i + 1] - r.points[i]);
+    const double ka = std::abs(max ? r.k1[i] : r.k2[i]),
+                 kb = std::abs(max ? r.k1[i + 1] : r.k2[i + 1]);
+    r.length += ds;
+    r.strength += 0.5 * (ka + kb) * ds;
+    r.sharpness += 0.5 * (sharpness_density[i] + sharpness_density[i + 1]) * ds;
+  }
+  r.sharpness *= diagonal * diagonal;
+}
+
+}  // namespace ridges

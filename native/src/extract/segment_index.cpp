@@ -1,0 +1,51 @@
+#include "ridges/extract/segment_index.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ridges {
+
+namespace {
+double point_segment_distance(Vec3 p, Vec3 a, Vec3 b) {
+  const Vec3 ab = b - a;
+  const double len2 = dot(ab, ab);
+  const double t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+  return norm(p - (a + t * ab));
+}
+}  // namespace
+
+void SegmentIndex::add_polyline(const std::vector<Vec3>& points, int ridge_id) {
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const Vec3 a = points[i], b = points[i + 1];
+    const int id = static_cast<int>(segments_.size());
+    segments_.push_back({a, b, ridge_id});
+    std::int64_t lo[3], hi[3];
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = static_cast<std::int64_t>(std::floor(std::min(a[d], b[d]) / cell_));
+      hi[d] = static_cast<std::int64_t>(std::floor(std::max(a[d], b[d]) / cell_));
+    }
+    for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
+      for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
+        for (std::int64_t z = lo[2]; z <= hi[2]; ++z) cells_.emplace(key(x, y, z), id);
+  }
+}
+
+double SegmentIndex::distance(Vec3 p, double radius, int exclude) const {
+  double best = radius;
+  const std::int64_t c[3] = {static_cast<std::int64_t>(std::floor(p.x / cell_)),
+                             static_cast<std::int64_t>(std::floor(p.y / cell_)),
+                             static_cast<std::int64_t>(std::floor(p.z / cell_))};
+  for (std::int64_t x = c[0] - 1; x <= c[0] + 1; ++x)
+    for (std::int64_t y = c[1] - 1; y <= c[1] + 1; ++y)
+      for (std::int64_t z = c[2] - 1; z <= c[2] + 1; ++z) {
+        auto range = cells_.equal_range(key(x, y, z));
+        for (auto it = range.first; it != range.second; ++it) {
+          const Segment& s = segments_[it->second];
+          if (s.ridge == exclude) continue;
+          best = std::min(best, point_segment_distance(p, s.a, s.b));
+        }
+      }
+  return best;
+}
+
+}  // namespace ridges

@@ -1,0 +1,170 @@
+#include "ridges/extract/umbilics.hpp"
+
+#include <cmath>
+
+#include "ridges/monge_jet.hpp"
+#include "ridges/surface_projection.hpp"
+
+namespace ridges {
+
+namespace {
+
+// Angle difference wrapped into (-period/2, period/2].
+double wrap(double d, double period) {
+  d = std::fmod(d, period);
+  if (d > period / 2) d -= period;
+  if (d <= -period / 2) d += period;
+  return d;
+}
+
+}  // namespace
+
+std::optional<Vec3> locate_umbilic(const Surface& s, Vec3 start, double max_travel,
+                                   double tolerance) {
+  Vec3 p = start;
+  // Degenerate umbilics (singular Jacobian) converge only linearly: allow enough iterations.
+  for (int it = 0; it < 100; ++it) {
+    MongeJet m;
+    if (!compute_monge_jet(s.field->evaluate(p, 4), s.interior, m)) return std::nullopt;
+    const double scale = std::abs(m.k1) + std::abs(m.k2) + 1e-300;
+    if (m.k1 - m.k2 < 1e-13 * scale) return p;
+    const double j11 = m.b[0] - m.b[2], j12 = m.b[1] - m.b[3];
+    const double j21 = 2 * m.b[1], j22 = 2 * m.b[2];
+    const double det = j11 * j22 - j12 * j21;
+    if (!(std::abs(det) > 0)) return std::nullopt;
+    const double d1 = m.k1 - m.k2;
+    // Solve J (dx, dy) = -(d1, 0).
+    const double dx = -d1 * j22 / det, dy = d1 * j21 / det;
+    const double step = std::hypot(dx, dy);
+    ProjectionResult r = try_project_to_surface(s, p + dx * m.t1 + dy * m.t2);
+    if (!r.point) return std::nullopt;
+    p = *r.point;
+    if (norm(p - start) > max_travel) return std::nullopt;
+    if (step < tolerance) return p;
+  }
+  return std::nullopt;
+}
+
+std::vector<UmbilicRay> umbilic_rays(const Surface& s, Vec3 position, double radius) {
+  std::vector<UmbilicRay> out;
+  MongeJet m0;
+  if (!compute_monge_jet(s.field->evaluate(position, 4), s.interior, m0)) return out;
+  const Vec3 e1 = m0.t1, e2 = m0.t2;
+  auto circle_point = [&](double theta) -> std::optional<Vec3> {
+    return try_project_to_surface(s,
+                                  position + radius * (std::cos(theta) * e1 + std::sin(theta) * e2))
+        .point;
+  };
+  for (Curvature c : {Curvature::Max, Curvature::Min}) {
+    const bool max = c == Curvature::Max;
+    // phi along the circle with t carried continuously; sample 0 is revisited at the end.
+    auto phi_at = [&](double theta, Vec3& t) -> std::optional<double> {
+      const std::optional<Vec3> p = circle_point(theta);
+      MongeJet m;
+      if (!p || !compute_monge_jet(s.field->evaluate(*p, 4), s.interior, m)) return std::nullopt;
+      Vec3 tn = max ? m.t1 : m.t2;
+      double phi = max ? m.phi1 : m.phi2;
+      if (dot(tn, t) < 0) {
+        tn = -tn;
+        phi = -phi;
+      }
+      t = tn;
+      return phi;
+    };
+    const int samples = 180;
+    Vec3 t = max ? m0.t1 : m0.t2;
+    {  // start with the direction found at the first sample
+      const std::optional<Vec3> p = circle_point(0);
+      MongeJet m;
+      if (!p || !compute_monge_jet(s.field->evaluate(*p, 4), s.interior, m)) continue;
+      t = max ? m.t1 : m.t2;
+    }
+    Vec3 t_prev = t;
+    std::optional<double> prev = phi_at(0, t_prev);
+    if (!prev) continue;
+    for (int i = 1; i <= samples && prev; ++i) {
+      const double th0 = 2 * M_PI * (i - 1) / samples, th1 = 2 * M_PI * i / samples;
+      Vec3 t_cur = t_prev;
+      const std::optional<double> cur = phi_at(th1, t_cur);
+      if (!cur) break;
+      if ((*cur < 0) != (*prev < 0)) {
+        // Bisect in theta, carrying t from the bracket's start.
+        double a = th0, b = th1, fa = *prev;
+        Vec3 ta = t_prev;
+        for (int k = 0; k < 40; ++k) {
+          const double mid = 0.5 * (a + b);
+          Vec3 tm = ta;
+          const std::optional<double> fm = phi_at(mid, tm);
+          if (!fm) break;
+          if ((*fm < 0) == (fa < 0)) {
+            a = mid;
+            fa = *fm;
+            ta = tm;
+          } else {
+            b = mid;
+          }
+        }
+        if (const std::optional<Vec3> p = circle_point(0.5 * (a + b))) out.push_back({c, *p, ta});
+      }
+      prev = cur;
+      t_prev = t_cur;
+    }
+  }
+  return out;
+}
+
+Umbilic classify_umbilic(const Surface& s, Vec3 position, double radius) {
+  Umbilic u;
+  u.position = position;
+  MongeJet m0;
+  if (!compute_monge_jet(s.field->evaluate(position, 4), s.interior, m0)) return u;
+  u.k = 0.5 * (m0.k1 + m0.k2);
+  const Vec3 e1 = m0.t1, e2 = m0.t2;  // any tangent frame at the umbilic
+
+  // Walk a loop around the umbilic; psi = angle of t1 in (e1, e2), a line field (mod pi).
+  const int samples = 48;
+  double turning = 0, prev_psi = 0, first_psi = 0;
+  int radial_changes = 0;
+  double prev_radial = 0, first_radial = 0;
+  for (int i = 0; i <= samples; ++i) {
+    const double theta = 2 * M_PI * (i % samples) / samples;
+    const Vec3 start = position + radius * (std::cos(theta) * e1 + std::sin(theta) * e2);
+    ProjectionResult r = try_project_to_surface(s, start);
+    MongeJet m;
+    if (!r.point || !compute_monge_jet(s.field->evaluate(*r.point, 4), s.interior, m)) return u;
+    const double psi = std::atan2(dot(m.t1, e2), dot(m.t1, e1));
+    // sin(2 psi - 2 theta) vanishes where t1 or t2 points radially.
+    const double radial = std::sin(2 * psi - 2 * theta);
+    if (i == 0) {
+      first_psi = prev_psi = psi;
+      first_radial = prev_radial = radial;
+      continue;
+    }
+    turning += wrap(psi - prev_psi, M_PI);
+    if ((radial < 0) != (prev_radial < 0)) ++radial_changes;
+    prev_psi = psi;
+    prev_radial = radial;
+  }
+  (void)first_psi;
+  (void)first_radial;
+  const double index = turning / (2 * M_PI);
+  const std::array<double, 4>& b = m0.b;
+  const double delta = 4 * (b[0] * b[2] - b[1] * b[1]) * (b[1] * b[3] - b[2] * b[2]) -
+                       (b[0] * b[3] - b[1] * b[2]) * (b[0] * b[3] - b[1] * b[2]);
+  if (std::abs(index - 0.5) < 0.1) {
+    u.index = 0.5;
+    u.kind = radial_changes <= 2 ? UmbilicKind::Lemon : UmbilicKind::Monstar;
+  } else if (std::abs(index + 0.5) < 0.1) {
+    u.index = -0.5;
+    u.kind = UmbilicKind::Star;
+  } else {
+    u.index = 0;
+    u.kind = UmbilicKind::Degenerate;
+    u.ridges = 0;
+    return u;
+  }
+  u.ridges = delta > 0 ? 3 : 1;
+  return u;
+}
+
+}  // namespace ridges
