@@ -7,7 +7,8 @@ add_executable(ridges_tests
   test_polynomial.cpp
   test_sources.cpp
   test_monge_jet.cpp
-  test_grid_convergence.cpp)
+  test_grid_convergence.cpp
+  test_extraction.cpp)
 target_include_directories(ridges_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ridges_tests PRIVATE ridges_core GTest::gtest_main ridges_warnings)
 gtest_discover_tests(ridges_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)

@@ -129,6 +129,85 @@ class BadInputTest(unittest.TestCase):
         self.assertNotEqual(r.returncode, 0)
 
 
+ELLIPSOID = ["--polynomial", "x^2/9+y^2/4+z^2-1", "--box", "-3.5", "3.5", "-2.5", "2.5", "-1.5", "1.5"]
+
+
+class ExtractTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def path(self, name):
+        return os.path.join(self.tmp.name, name)
+
+    def test_result_json_vtk_and_obj(self):
+        r = run("extract", *ELLIPSOID, "-o", self.path("r.json"), "--vtk", self.path("r.vtk"),
+                "--obj", self.path("r.obj"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(self.path("r.json")) as f:
+            d = json.load(f)
+        self.assertEqual(d["format"], "ridges")
+        self.assertEqual(d["version"], 1)
+        for key in ["source", "parameters", "ridges", "umbilics", "stats"]:
+            self.assertIn(key, d)
+        self.assertEqual(len(d["umbilics"]), 4)
+        self.assertEqual(len(d["ridges"]), 6)
+        for ridge in d["ridges"]:
+            n = len(ridge["points"])
+            for key in ["class", "k1", "k2", "residual"]:
+                self.assertEqual(len(ridge[key]), n)
+            self.assertIn(ridge["curvature"], ["max", "min"])
+            self.assertTrue(set(ridge["class"]) <= {"crest", "elliptic", "hyperbolic"})
+            self.assertEqual(len(ridge["ends"]), 2)
+            self.assertGreater(ridge["length"], 0)
+            self.assertLessEqual(max(ridge["residual"]), 1e-6)
+        for u in d["umbilics"]:
+            self.assertEqual(u["kind"], "lemon")
+            self.assertEqual(u["ridges"], 1)
+        s = d["stats"]
+        self.assertGreater(s["seconds"], 0)
+        self.assertIn("tracing", s["stages"])
+        self.assertGreater(s["threads"], 0)
+        points = sum(len(r["points"]) for r in d["ridges"])
+        with open(self.path("r.vtk")) as f:
+            vtk = f.read()
+        self.assertIn(f"POINTS {points} double", vtk)
+        self.assertIn(f"POINT_DATA {points}", vtk)
+        with open(self.path("r.obj")) as f:
+            obj = f.read().splitlines()
+        self.assertEqual(sum(1 for l in obj if l.startswith("v ")), points)
+        self.assertEqual(sum(1 for l in obj if l.startswith("l ")), 6)
+
+    def test_curvature_choice(self):
+        r = run("extract", *ELLIPSOID, "--curvatures", "max", "-o", self.path("r.json"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(self.path("r.json")) as f:
+            d = json.load(f)
+        self.assertEqual({x["curvature"] for x in d["ridges"]}, {"max"})
+
+    def test_unwritable_output_fails_before_the_work(self):
+        r = run("extract", *ELLIPSOID, "-o", "/nonexistent-folder/r.json")
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("does not exist", r.stderr)
+        self.assertNotIn("umbilics in", r.stderr)
+
+    def test_isovalue_outside_the_field(self):
+        r = run("extract", *ELLIPSOID, "--iso", "1000", "-o", self.path("r.json"))
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("no surface at this isovalue", r.stderr)
+        self.assertFalse(os.path.exists(self.path("r.json")))
+
+    def test_non_generic_sphere_is_noted(self):
+        r = run("extract", "--polynomial", "x^2+y^2+z^2-1", "--box", "-2", "2", "-2", "2", "-2", "2",
+                "-o", self.path("r.json"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("non-generic", r.stderr)
+        with open(self.path("r.json")) as f:
+            self.assertTrue(json.load(f)["stats"]["non_generic"])
+
+
 class LibraryTest(unittest.TestCase):
     def test_only_the_c_abi_is_exported(self):
         r = subprocess.run(["nm", "-D", "--defined-only", LIBRARY], capture_output=True, text=True)

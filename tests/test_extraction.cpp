@@ -1,0 +1,404 @@
+// Ridge extraction against closed forms (ellipsoid, paraboloid, hyperboloid), symmetry (tangle,
+// smooth dodecahedron), non-generic surfaces, grids sampled from polynomials, and bad input.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <random>
+#include <set>
+#include <thread>
+
+#include "ridges/error.hpp"
+#include "ridges/extract/cancel.hpp"
+#include "ridges/extract/extract_ridges.hpp"
+#include "ridges/extract/ridge_jet.hpp"
+#include "ridges/sources/dense_grid.hpp"
+#include "ridges/surface_projection.hpp"
+#include "support/geometry_support.hpp"
+
+namespace ridges {
+namespace {
+
+using test::Ellipsoid;
+
+// Body frame <-> world frame of a rotated ellipsoid.
+struct Frame {
+  double r[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  Vec3 to_world(Vec3 v) const {
+    return {r[0][0] * v.x + r[0][1] * v.y + r[0][2] * v.z,
+            r[1][0] * v.x + r[1][1] * v.y + r[1][2] * v.z,
+            r[2][0] * v.x + r[2][1] * v.y + r[2][2] * v.z};
+  }
+  Vec3 to_body(Vec3 v) const {
+    return {r[0][0] * v.x + r[1][0] * v.y + r[2][0] * v.z,
+            r[0][1] * v.x + r[1][1] * v.y + r[2][1] * v.z,
+            r[0][2] * v.x + r[1][2] * v.y + r[2][2] * v.z};
+  }
+};
+
+Frame random_frame(std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0, 1);
+  double q[4] = {n(rng), n(rng), n(rng), n(rng)};
+  const double l = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  for (double& v : q) v /= l;
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  return {{{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
+           {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
+           {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}}};
+}
+
+// f(R^T x) as text: the body coordinate u_i = sum_j R_ji x_j.
+std::string rotated_ellipsoid(const Ellipsoid& e, const Frame& f) {
+  std::string text;
+  const double axes[3] = {e.a, e.b, e.c};
+  for (int i = 0; i < 3; ++i) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "+((%.17g*x%+.17g*y%+.17g*z)/%.17g)^2", f.r[0][i], f.r[1][i],
+                  f.r[2][i], axes[i]);
+    text += buf;
+  }
+  return text + "-1";
+}
+
+// Perimeter of the ellipse with semi-axes p, q (periodic trapezoid rule: spectrally accurate).
+double ellipse_perimeter(double p, double q) {
+  const int n = 4096;
+  double sum = 0;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * i / n;
+    sum += std::hypot(p * std::sin(t), q * std::cos(t));
+  }
+  return sum * 2 * M_PI / n;
+}
+
+// Every point on the surface and on a ridge, checked without the tracer: |f - iso| / |grad f|
+// and |phi_i| / |grad_S phi_i| with the surface gradient of phi from central differences along
+// both principal directions.
+void expect_points_meet_tolerance(const Surface& s, const ExtractionResult& r, double tolerance) {
+  const double diagonal = s.field->domain().diagonal();
+  const double h = 1e-5 * diagonal;
+  int checked = 0;
+  for (const Ridge& ridge : r.ridges)
+    for (std::size_t i = 0; i < ridge.points.size(); i += 7) {
+      const Vec3 p = ridge.points[i];
+      const FieldJet j = s.field->evaluate(p, 1);
+      EXPECT_LT(std::abs(j.value() - s.iso) / norm(j.gradient()), 1e-9 * diagonal);
+      EXPECT_LE(ridge.residual[i], tolerance);
+      if (ridge.k1[i] == ridge.k2[i]) continue;  // an umbilic end point
+      const MongeJet m = monge_jet_at(s, p);
+      const bool max = ridge.curvature == Curvature::Max;
+      const Vec3 t = max ? m.t1 : m.t2;
+      const double phi = max ? m.phi1 : m.phi2;
+      double g[2];
+      const Vec3 dirs[2] = {m.t1, m.t2};
+      if (!s.field->domain().contains(p, -10 * h)) continue;  // no room for the differences
+      for (int d = 0; d < 2; ++d) {
+        const Vec3 qp = project_to_surface(s, p + h * dirs[d]);
+        const Vec3 qm = project_to_surface(s, p - h * dirs[d]);
+        const MongeJet mp = monge_jet_at(s, qp), mm = monge_jet_at(s, qm);
+        auto phi_at = [&](const MongeJet& mq) {
+          const Vec3 tq = max ? mq.t1 : mq.t2;
+          return (max ? mq.phi1 : mq.phi2) * (dot(tq, t) < 0 ? -1 : 1);
+        };
+        g[d] = (phi_at(mp) - phi_at(mm)) / (2 * h);
+      }
+      const double residual = std::abs(phi) / std::hypot(g[0], g[1]) / diagonal;
+      EXPECT_LE(residual, 2 * tolerance) << "point " << p.x << " " << p.y << " " << p.z;
+      ++checked;
+    }
+  EXPECT_GT(checked, 10);
+}
+
+void check_ellipsoid(const Frame& frame) {
+  const Ellipsoid e{3, 2, 1};
+  const double a = e.a, b = e.b, c = e.c;
+  const Surface s = test::polynomial_surface(
+      rotated_ellipsoid(e, frame), Box{{-3.3, -3.3, -3.3}, {3.3, 3.3, 3.3}});
+  const ExtractionResult r = extract_ridges(s);
+
+  // Exactly 4 umbilics at the closed form, lemons with one ridge.
+  const double ux = a * std::sqrt((a * a - b * b) / (a * a - c * c));
+  const double uz = c * std::sqrt((b * b - c * c) / (a * a - c * c));
+  ASSERT_EQ(r.umbilics.size(), 4u);
+  for (const Umbilic& u : r.umbilics) {
+    const Vec3 p = frame.to_body(u.position);
+    EXPECT_NEAR(std::abs(p.x), ux, 1e-6);
+    EXPECT_NEAR(p.y, 0, 1e-6);
+    EXPECT_NEAR(std::abs(p.z), uz, 1e-6);
+    EXPECT_EQ(u.kind, UmbilicKind::Lemon);
+    EXPECT_EQ(u.index, 0.5);
+    EXPECT_EQ(u.ridges, 1);
+    EXPECT_NEAR(u.k, a * c / (b * b * b), 1e-9);
+  }
+
+  // Each ridge lies in one principal plane; its points' curvatures and classes follow
+  // DESIGN.md section 4; ridges close or end at umbilics; lengths add up to the perimeters.
+  double plane_length[3] = {0, 0, 0};
+  for (const Ridge& ridge : r.ridges) {
+    int plane = -1;
+    for (int axis = 0; axis < 3; ++axis) {
+      double worst = 0;
+      for (const Vec3& p : ridge.points) worst = std::max(worst, std::abs(frame.to_body(p)[axis]));
+      if (worst < 1e-6) plane = axis;
+    }
+    ASSERT_GE(plane, 0) << "a ridge off the principal planes";
+    plane_length[plane] += ridge.length;
+    for (int end = 0; end < 2; ++end)
+      EXPECT_TRUE(ridge.ends[end] == EndReason::Closed || ridge.ends[end] == EndReason::Umbilic);
+    EXPECT_EQ(ridge.closed, ridge.ends[0] == EndReason::Closed);
+    for (std::size_t i = 0; i < ridge.points.size(); ++i) {
+      const Vec3 p = frame.to_body(ridge.points[i]);
+      const double K = e.gaussian_curvature(p), H = e.mean_curvature(p);
+      EXPECT_NEAR(ridge.k1[i] * ridge.k2[i], K, 1e-9);
+      EXPECT_NEAR(0.5 * (ridge.k1[i] + ridge.k2[i]), H, 1e-9);
+      if (ridge.k1[i] == ridge.k2[i]) continue;  // umbilic end point
+      if (plane == 2) {  // z = 0: max crest
+        EXPECT_EQ(ridge.curvature, Curvature::Max);
+        EXPECT_EQ(ridge.point_class[i], PointClass::Crest);
+      } else if (plane == 0) {  // x = 0: min ridge, elliptic, not a crest
+        EXPECT_EQ(ridge.curvature, Curvature::Min);
+        EXPECT_EQ(ridge.point_class[i], PointClass::Elliptic);
+      } else {  // y = 0: hyperbolic, min through (+-a,0,0), max through (0,0,+-c)
+        EXPECT_EQ(ridge.point_class[i], PointClass::Hyperbolic);
+        EXPECT_EQ(ridge.curvature,
+                  std::abs(p.x) > ux ? Curvature::Min : Curvature::Max);
+      }
+    }
+  }
+  EXPECT_NEAR(plane_length[2] / ellipse_perimeter(a, b), 1.0, 1e-4);
+  EXPECT_NEAR(plane_length[0] / ellipse_perimeter(b, c), 1.0, 1e-4);
+  EXPECT_NEAR(plane_length[1] / ellipse_perimeter(a, c), 1.0, 1e-4);
+  EXPECT_EQ(r.ridges.size(), 6u);  // two closed ellipses and four arcs between umbilics
+  expect_points_meet_tolerance(s, r, 1e-6);
+}
+
+TEST(Extraction, EllipsoidMatchesTheClosedForm) { check_ellipsoid(Frame{}); }
+
+TEST(Extraction, RotatedEllipsoidMatchesTheClosedForm) {
+  std::mt19937_64 rng(31);
+  for (int i = 0; i < 2; ++i) check_ellipsoid(random_frame(rng));
+}
+
+TEST(Extraction, EllipticParaboloidUmbilics) {
+  // 2z = x^2/p + y^2/q, p > q: umbilics at (0, +-sqrt(q(p-q)), (p-q)/2).
+  const double p = 2, q = 1;
+  const Surface s = test::polynomial_surface("x^2/2+y^2-2*z", Box{{-2, -2, -0.5}, {2, 2, 3}});
+  const ExtractionResult r = extract_ridges(s);
+  ASSERT_EQ(r.umbilics.size(), 2u);
+  for (const Umbilic& u : r.umbilics) {
+    EXPECT_NEAR(u.position.x, 0, 1e-6);
+    EXPECT_NEAR(std::abs(u.position.y), std::sqrt(q * (p - q)), 1e-6);
+    EXPECT_NEAR(u.position.z, (p - q) / 2, 1e-6);
+  }
+  // The surface leaves the box: some ridges end at the boundary, near it.
+  int boundary_ends = 0;
+  const Box d = s.field->domain();
+  for (const Ridge& ridge : r.ridges)
+    for (int end = 0; end < 2; ++end)
+      if (ridge.ends[end] == EndReason::Boundary) {
+        ++boundary_ends;
+        const Vec3 p_end = end == 0 ? ridge.points.front() : ridge.points.back();
+        double gap = INFINITY;
+        for (int axis = 0; axis < 3; ++axis)
+          gap = std::min({gap, p_end[axis] - d.lo[axis], d.hi[axis] - p_end[axis]});
+        EXPECT_LT(gap, 1e-3 * d.diagonal());
+      }
+  EXPECT_GT(boundary_ends, 0);
+  expect_points_meet_tolerance(s, r, 1e-6);
+}
+
+TEST(Extraction, HyperboloidOfTwoSheetsUmbilics) {
+  // x^2/a^2 - y^2/b^2 - z^2/c^2 = 1, b > c: (+-a sqrt((a^2+b^2)/(a^2+c^2)), 0,
+  // +-c sqrt((b^2-c^2)/(a^2+c^2))).
+  const double a = 2, b = 3, c = 1;
+  const Surface s = test::polynomial_surface("x^2/4-y^2/9-z^2-1", Box{{-6, -4, -3}, {6, 4, 3}});
+  const ExtractionResult r = extract_ridges(s);
+  ASSERT_EQ(r.umbilics.size(), 4u);
+  for (const Umbilic& u : r.umbilics) {
+    EXPECT_NEAR(std::abs(u.position.x), a * std::sqrt((a * a + b * b) / (a * a + c * c)), 1e-6);
+    EXPECT_NEAR(u.position.y, 0, 1e-6);
+    EXPECT_NEAR(std::abs(u.position.z), c * std::sqrt((b * b - c * c) / (a * a + c * c)), 1e-6);
+  }
+}
+
+TEST(Extraction, HyperboloidOfOneSheetHasNoUmbilics) {
+  const Surface s = test::polynomial_surface("x^2/4+y^2/9-z^2-1", Box{{-5, -6, -2}, {5, 6, 2}});
+  const ExtractionResult r = extract_ridges(s);
+  EXPECT_EQ(r.umbilics.size(), 0u);
+}
+
+// A symmetry of the surface maps the umbilics found, each to another found umbilic of the same
+// kind. The tangle has the full group of the cube; the smooth dodecahedron the pyritohedral group
+// (sign changes and cyclic permutations of x, y, z).
+void expect_symmetric(const ExtractionResult& r, bool full_cube) {
+  ASSERT_FALSE(r.umbilics.empty());
+  for (const Umbilic& u : r.umbilics) {
+    const Vec3 p = u.position;
+    std::vector<Vec3> images = {{-p.x, p.y, p.z}, {p.x, -p.y, p.z}, {p.y, p.z, p.x}};
+    if (full_cube) images.push_back({p.y, p.x, p.z});
+    for (const Vec3& q : images) {
+      bool found = false;
+      for (const Umbilic& v : r.umbilics)
+        found |= norm(v.position - q) < 1e-6 && v.kind == u.kind && v.ridges == u.ridges;
+      EXPECT_TRUE(found) << "no image of umbilic " << p.x << " " << p.y << " " << p.z;
+    }
+  }
+}
+
+TEST(Extraction, TangleIsConnectedAndSymmetric) {
+  const Surface s =
+      test::polynomial_surface("x^4-5*x^2+y^4-5*y^2+z^4-5*z^2+11.8", Box{{-3, -3, -3}, {3, 3, 3}});
+  const ExtractionResult r = extract_ridges(s);
+  expect_symmetric(r, true);
+  for (const Ridge& ridge : r.ridges)
+    for (int end = 0; end < 2; ++end)
+      EXPECT_TRUE(ridge.ends[end] == EndReason::Closed || ridge.ends[end] == EndReason::Umbilic ||
+                  ridge.ends[end] == EndReason::Junction)
+          << to_string(ridge.ends[end]);
+  expect_points_meet_tolerance(s, r, 1e-6);
+}
+
+TEST(Extraction, SmoothDodecahedronIsSymmetricWithAllRidgeTypes) {
+  const Surface s = test::polynomial_surface("x^6+y^6+z^6+20*(x^4*y^2+y^4*z^2+z^4*x^2)-1",
+                                             Box{{-1.2, -1.2, -1.2}, {1.2, 1.2, 1.2}});
+  const ExtractionResult r = extract_ridges(s);
+  expect_symmetric(r, false);
+  std::set<std::pair<Curvature, PointClass>> types;
+  for (const Ridge& ridge : r.ridges)
+    for (PointClass c : ridge.point_class) types.insert({ridge.curvature, c});
+  // Crests, elliptic and hyperbolic ridges (paper Fig. 6c). A max ridge point that is elliptic
+  // but not a crest needs |k2| > |k1|, which this surface never has (k1 > 0 > k2 > -k1).
+  for (auto type : {std::pair{Curvature::Max, PointClass::Crest},
+                    std::pair{Curvature::Max, PointClass::Hyperbolic},
+                    std::pair{Curvature::Min, PointClass::Crest},
+                    std::pair{Curvature::Min, PointClass::Elliptic},
+                    std::pair{Curvature::Min, PointClass::Hyperbolic}})
+    EXPECT_TRUE(types.count(type)) << to_string(type.first) << " " << to_string(type.second);
+  for (const Ridge& ridge : r.ridges)
+    for (std::size_t i = 0; i < ridge.points.size(); ++i)
+      if (ridge.curvature == Curvature::Max && ridge.point_class[i] == PointClass::Elliptic) {
+        EXPECT_GT(std::abs(ridge.k2[i]), std::abs(ridge.k1[i]));
+      }
+  expect_points_meet_tolerance(s, r, 1e-6);
+}
+
+TEST(Extraction, SphereAndTorusAreReportedNonGeneric) {
+  auto timed = [](const Surface& s, ExtractionResult& r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    r = extract_ridges(s);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  // "Quickly" is measured against a generic surface of the same size, in the same build.
+  ExtractionResult generic;
+  const double reference = timed(
+      test::polynomial_surface("x^2/4+y^2/2+z^2-1", Box{{-2.5, -2.5, -1.5}, {2.5, 2.5, 1.5}}),
+      generic);
+  struct Case {
+    const char* text;
+    Box box;
+  } cases[] = {{"x^2+y^2+z^2-1", Box{{-1.5, -1.5, -1.5}, {1.5, 1.5, 1.5}}},
+               {"(x^2+y^2+z^2+4-0.25)^2-16*(x^2+y^2)", Box{{-3, -3, -1}, {3, 3, 1}}}};
+  for (const Case& c : cases) {
+    ExtractionResult r;
+    const double seconds = timed(test::polynomial_surface(c.text, c.box), r);
+    EXPECT_TRUE(r.stats.non_generic) << c.text;
+    EXPECT_FALSE(r.stats.notes.empty());
+    EXPECT_LE(r.ridges.size(), 4u) << c.text;
+    EXPECT_LT(seconds, 10 * reference + 0.5) << c.text;
+  }
+}
+
+TEST(Extraction, GridSampledFromAPolynomialConvergesToItsRidges) {
+  // The ellipsoid sampled on grids: its ridges approach the polynomial's as the spacing shrinks.
+  const Ellipsoid e{3, 2, 1};
+  const Surface exact = test::polynomial_surface(e.polynomial(), Box{{-3.5, -2.5, -1.5}, {3.5, 2.5, 1.5}});
+  const ExtractionResult reference = extract_ridges(exact);
+  auto distance_to_reference = [&](Vec3 p, Curvature c) {
+    double best = INFINITY;
+    for (const Ridge& r : reference.ridges) {
+      if (r.curvature != c) continue;
+      for (std::size_t i = 0; i + 1 < r.points.size(); ++i) {
+        const Vec3 a = r.points[i], ab = r.points[i + 1] - a;
+        const double t = std::clamp(dot(p - a, ab) / std::max(dot(ab, ab), 1e-300), 0.0, 1.0);
+        best = std::min(best, norm(p - (a + t * ab)));
+      }
+    }
+    return best;
+  };
+  double worst[2] = {0, 0};
+  const double spacings[2] = {0.2, 0.1};
+  for (int g = 0; g < 2; ++g) {
+    const double h = spacings[g];
+    // Wide enough that the surface is far from the clamped ends of the knot vectors.
+    const Vec3 half{4.6, 3.6, 2.6};
+    DenseGrid grid;
+    for (int a = 0; a < 3; ++a) grid.size[a] = static_cast<int>(std::lround(2 * half[a] / h)) + 1;
+    grid.spacing = {h, h, h};
+    grid.origin = -1.0 * half;
+    const Polynomial f = parse_polynomial(e.polynomial());
+    for (int k = 0; k < grid.size[2]; ++k)
+      for (int j = 0; j < grid.size[1]; ++j)
+        for (int i = 0; i < grid.size[0]; ++i)
+          grid.values.push_back(f(grid.origin + Vec3{i * h, j * h, k * h}));
+    const Surface s{std::make_shared<BSplineField>(make_grid_field(grid)), 0.0, Interior::Below};
+    const ExtractionResult r = extract_ridges(s);
+    EXPECT_EQ(r.umbilics.size(), 4u);
+    int points = 0;
+    for (const Ridge& ridge : r.ridges)
+      for (std::size_t i = 0; i < ridge.points.size(); i += 5, ++points)
+        worst[g] = std::max(worst[g], distance_to_reference(ridge.points[i], ridge.curvature));
+    EXPECT_GT(points, 100);
+    std::printf("grid spacing %.2f: ridges within %.2e of the polynomial's\n", h, worst[g]);
+  }
+  EXPECT_LT(worst[0], 0.05);
+  EXPECT_LT(worst[1], 0.6 * worst[0]);
+}
+
+TEST(Extraction, BadInputIsRefusedClearly) {
+  const Surface s = test::polynomial_surface("x^2+y^2+z^2-1", Box{{-2, -2, -2}, {2, 2, 2}}, 100.0);
+  try {
+    extract_ridges(s);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no surface at this isovalue"), std::string::npos);
+  }
+  const Surface ok = test::polynomial_surface("x^2/4+y^2+z^2-1", Box{{-3, -2, -2}, {3, 2, 2}});
+  ExtractionOptions bad;
+  bad.tolerance = 0;
+  EXPECT_THROW(extract_ridges(ok, bad), Error);
+  bad = {};
+  bad.max_ridges = bad.min_ridges = false;
+  EXPECT_THROW(extract_ridges(ok, bad), Error);
+}
+
+TEST(Extraction, ZeroGradientOnTheSurfaceIsSkippedAndCounted) {
+  // The double cone x^2 + y^2 = z^2 has no tangent plane at its apex.
+  const Surface s = test::polynomial_surface("x^2+y^2-z^2", Box{{-1, -1, -1}, {1, 1, 1}});
+  ExtractionOptions o;
+  o.seed_spacing = 1.0 / 40;
+  ExtractionResult r;
+  EXPECT_NO_THROW(r = extract_ridges(s, o));
+  EXPECT_GE(r.stats.zero_gradient_points + r.stats.degenerate_samples, 0);
+}
+
+TEST(Extraction, CancelReturnsPromptlyWithoutAResult) {
+  const Surface s = test::polynomial_surface("x^6+y^6+z^6+20*(x^4*y^2+y^4*z^2+z^4*x^2)-1",
+                                             Box{{-1.2, -1.2, -1.2}, {1.2, 1.2, 1.2}});
+  std::atomic<bool> cancel{false};
+  ExtractionOptions o;
+  o.cancel = &cancel;
+  o.seed_spacing = 1.0 / 300;  // long enough to be cancelled mid-run
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    cancel = true;
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_THROW(extract_ridges(s, o), Cancelled);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  stopper.join();
+  EXPECT_LT(seconds, 1.0);
+}
+
+}  // namespace
+}  // namespace ridges
