@@ -30,10 +30,10 @@ int main(int argc, char** argv) {
                {"dodecahedron", "x^6+y^6+z^6+20*(x^4*y^2+y^4*z^2+z^4*x^2)-1", 1.2},
                {"ellipsoid", "x^2/9+y^2/4+z^2-1", 3.5}};
   for (const Case& c : cases) {
-    const Surface s{std::make_shared<BSplineField>(make_polynomial_field(
-                        parse_polynomial(c.text), Box{{-c.half, -c.half, -c.half},
-                                                      {c.half, c.half, c.half}})),
-                    0.0, Interior::Below};
+    const Surface s{
+        std::make_shared<BSplineField>(make_polynomial_field(
+            parse_polynomial(c.text), Box{{-c.half, -c.half, -c.half}, {c.half, c.half, c.half}})),
+        0.0, Interior::Below};
     std::vector<double> total;
     std::map<std::string, std::vector<double>> stages;
     std::vector<std::string> order;
@@ -48,9 +48,10 @@ int main(int argc, char** argv) {
     }
     std::size_t points = 0;
     for (const Ridge& r : last.ridges) points += r.points.size();
-    std::printf("%-13s median %.3f s over %d runs (%d threads): %zu ridges, %zu points, %zu umbilics\n",
-                c.name, median(total), runs, last.stats.threads, last.ridges.size(), points,
-                last.umbilics.size());
+    std::printf(
+        "%-13s median %.3f s over %d runs (%d threads): %zu ridges, %zu points, %zu umbilics\n",
+        c.name, median(total), runs, last.stats.threads, last.ridges.size(), points,
+        last.umbilics.size());
     for (const std::string& name : order)
       std::printf("    %-10s %.3f s\n", name.c_str(), median(stages[name]));
   }

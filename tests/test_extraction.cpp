@@ -113,8 +113,8 @@ void expect_points_meet_tolerance(const Surface& s, const ExtractionResult& r, d
 void check_ellipsoid(const Frame& frame) {
   const Ellipsoid e{3, 2, 1};
   const double a = e.a, b = e.b, c = e.c;
-  const Surface s = test::polynomial_surface(
-      rotated_ellipsoid(e, frame), Box{{-3.3, -3.3, -3.3}, {3.3, 3.3, 3.3}});
+  const Surface s = test::polynomial_surface(rotated_ellipsoid(e, frame),
+                                             Box{{-3.3, -3.3, -3.3}, {3.3, 3.3, 3.3}});
   const ExtractionResult r = extract_ridges(s);
 
   // Exactly 4 umbilics at the closed form, lemons with one ridge.
@@ -153,7 +153,7 @@ void check_ellipsoid(const Frame& frame) {
       EXPECT_NEAR(ridge.k1[i] * ridge.k2[i], K, 1e-9);
       EXPECT_NEAR(0.5 * (ridge.k1[i] + ridge.k2[i]), H, 1e-9);
       if (ridge.k1[i] == ridge.k2[i]) continue;  // umbilic end point
-      if (plane == 2) {  // z = 0: max crest
+      if (plane == 2) {                          // z = 0: max crest
         EXPECT_EQ(ridge.curvature, Curvature::Max);
         EXPECT_EQ(ridge.point_class[i], PointClass::Crest);
       } else if (plane == 0) {  // x = 0: min ridge, elliptic, not a crest
@@ -161,8 +161,7 @@ void check_ellipsoid(const Frame& frame) {
         EXPECT_EQ(ridge.point_class[i], PointClass::Elliptic);
       } else {  // y = 0: hyperbolic, min through (+-a,0,0), max through (0,0,+-c)
         EXPECT_EQ(ridge.point_class[i], PointClass::Hyperbolic);
-        EXPECT_EQ(ridge.curvature,
-                  std::abs(p.x) > ux ? Curvature::Min : Curvature::Max);
+        EXPECT_EQ(ridge.curvature, std::abs(p.x) > ux ? Curvature::Min : Curvature::Max);
       }
     }
   }
@@ -173,7 +172,9 @@ void check_ellipsoid(const Frame& frame) {
   expect_points_meet_tolerance(s, r, 1e-6);
 }
 
-TEST(Extraction, EllipsoidMatchesTheClosedForm) { check_ellipsoid(Frame{}); }
+TEST(Extraction, EllipsoidMatchesTheClosedForm) {
+  check_ellipsoid(Frame{});
+}
 
 TEST(Extraction, RotatedEllipsoidMatchesTheClosedForm) {
   std::mt19937_64 rng(31);
@@ -291,9 +292,9 @@ TEST(Extraction, SphereAndTorusAreReportedNonGeneric) {
   };
   // "Quickly" is measured against a generic surface of the same size, in the same build.
   ExtractionResult generic;
-  const double reference = timed(
-      test::polynomial_surface("x^2/4+y^2/2+z^2-1", Box{{-2.5, -2.5, -1.5}, {2.5, 2.5, 1.5}}),
-      generic);
+  const double reference =
+      timed(test::polynomial_surface("x^2/4+y^2/2+z^2-1", Box{{-2.5, -2.5, -1.5}, {2.5, 2.5, 1.5}}),
+            generic);
   struct Case {
     const char* text;
     Box box;
@@ -312,7 +313,8 @@ TEST(Extraction, SphereAndTorusAreReportedNonGeneric) {
 TEST(Extraction, GridSampledFromAPolynomialConvergesToItsRidges) {
   // The ellipsoid sampled on grids: its ridges approach the polynomial's as the spacing shrinks.
   const Ellipsoid e{3, 2, 1};
-  const Surface exact = test::polynomial_surface(e.polynomial(), Box{{-3.5, -2.5, -1.5}, {3.5, 2.5, 1.5}});
+  const Surface exact =
+      test::polynomial_surface(e.polynomial(), Box{{-3.5, -2.5, -1.5}, {3.5, 2.5, 1.5}});
   const ExtractionResult reference = extract_ridges(exact);
   auto distance_to_reference = [&](Vec3 p, Curvature c) {
     double best = INFINITY;
@@ -373,13 +375,17 @@ TEST(Extraction, BadInputIsRefusedClearly) {
 }
 
 TEST(Extraction, ZeroGradientOnTheSurfaceIsSkippedAndCounted) {
-  // The double cone x^2 + y^2 = z^2 has no tangent plane at its apex.
-  const Surface s = test::polynomial_surface("x^2+y^2-z^2", Box{{-1, -1, -1}, {1, 1, 1}});
-  ExtractionOptions o;
-  o.seed_spacing = 1.0 / 40;
+  // (x^2 + y^2 + z^2 - 1)^3 = 0 is the unit sphere, but grad f vanishes on all of it.
+  const Surface s =
+      test::polynomial_surface("(x^2+y^2+z^2-1)^3", Box{{-1.5, -1.5, -1.5}, {1.5, 1.5, 1.5}});
   ExtractionResult r;
-  EXPECT_NO_THROW(r = extract_ridges(s, o));
-  EXPECT_GE(r.stats.zero_gradient_points + r.stats.degenerate_samples, 0);
+  ASSERT_NO_THROW(r = extract_ridges(s));
+  EXPECT_GT(r.stats.surface_samples, 100);
+  EXPECT_EQ(r.stats.zero_gradient_points, r.stats.surface_samples);
+  EXPECT_TRUE(r.ridges.empty());
+  bool noted = false;
+  for (const std::string& n : r.stats.notes) noted |= n.find("zero gradient") != std::string::npos;
+  EXPECT_TRUE(noted);
 }
 
 TEST(Extraction, CancelReturnsPromptlyWithoutAResult) {
@@ -395,7 +401,8 @@ TEST(Extraction, CancelReturnsPromptlyWithoutAResult) {
   });
   const auto t0 = std::chrono::steady_clock::now();
   EXPECT_THROW(extract_ridges(s, o), Cancelled);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   stopper.join();
   EXPECT_LT(seconds, 1.0);
 }

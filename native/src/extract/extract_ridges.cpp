@@ -110,6 +110,7 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   SeedOptions seed_options;
   seed_options.spacing = seed_spacing;
   seed_options.diagonal = diagonal;
+  seed_options.gradient_floor = 1e-9 * (cells.field_max - cells.field_min) / diagonal;
   seed_options.curvature[0] = options.max_ridges;
   seed_options.curvature[1] = options.min_ridges;
   seed_options.cancel = options.cancel;
@@ -139,8 +140,9 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   for (int c = 0; c < 2; ++c)
     if (seeds.ridge_everywhere[c] > 0.5 * samples) trace_curvature[c] = false;
   if (stats.zero_gradient_points > 0)
-    stats.notes.push_back(std::to_string(stats.zero_gradient_points) +
-                          " surface samples with zero gradient were skipped");
+    stats.notes.push_back(std::to_string(stats.zero_gradient_points) + " of " +
+                          std::to_string(stats.surface_samples) +
+                          " surface samples have (numerically) zero gradient and were skipped");
 
   // 3. Umbilics: merged, classified, with the directions of the ridges through them.
   const double umbilic_radius = 2 * max_step;

@@ -172,7 +172,8 @@ class UnitSampler {
         edge_root([&](double x) { return f.value(p0 + x * (p1 - p0)) - s_.iso; }, g0, g1);
     Sample sample;
     sample.p = p0 + t * (p1 - p0);
-    sample.valid = compute_monge_jet(f.evaluate(sample.p, 4), s_.interior, sample.m);
+    sample.valid = compute_monge_jet(f.evaluate(sample.p, 4), s_.interior, sample.m) &&
+                   sample.m.gradient_norm > o_.gradient_floor;
     ++out_.samples;
     if (!sample.valid) {
       ++out_.zero_gradient;

@@ -19,6 +19,8 @@ namespace ridges {
 struct SeedOptions {
   double spacing = 0;  // sub-cell size
   double diagonal = 1;
+  // A sample whose |grad f| is below this has no usable tangent plane (skipped and counted).
+  double gradient_floor = 0;
   bool curvature[2] = {true, true};  // max, min
   const std::atomic<bool>* cancel = nullptr;
 };
