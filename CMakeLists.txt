@@ -32,6 +32,16 @@ find_package(Threads REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(TBB REQUIRED)
+# Data readers (Debian: libopenvdb-dev, libassimp-dev, libnifti2-dev, libteem-dev).
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB /usr/lib/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
+find_package(assimp REQUIRED)
+# Debian's NIFTIConfig.cmake points at files that are not installed: find the library directly.
+find_path(NIFTI_INCLUDE_DIR nifti/nifti1_io.h REQUIRED)
+find_library(NIFTI_IO_LIBRARY niftiio REQUIRED)
+find_library(NIFTI_ZNZ_LIBRARY znz REQUIRED)
+find_path(TEEM_INCLUDE_DIR teem/nrrd.h REQUIRED)
+find_library(TEEM_LIBRARY teem REQUIRED)
 
 add_subdirectory(native)
 

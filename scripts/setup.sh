@@ -7,6 +7,7 @@ packages=(
   clang-format
   libgtest-dev libgmock-dev googletest
   libcli11-dev nlohmann-json3-dev libtbb-dev
+  libopenvdb-dev libboost-iostreams-dev libassimp-dev libnifti2-dev libteem-dev zlib1g-dev
 )
 
 missing=()

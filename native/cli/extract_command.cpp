@@ -5,6 +5,7 @@
 
 #include "ridges/error.hpp"
 #include "ridges/extract/extract_ridges.hpp"
+#include "ridges/extract/world_transform.hpp"
 #include "ridges/io/result_files.hpp"
 #include "source_options.hpp"
 
@@ -29,7 +30,9 @@ void run_extract(ExtractCommandOptions& o) {
   o.extraction.min_ridges = o.curvatures != "max";
   const SourceSpec spec = o.source.spec();
   const LoadedSource source = load_source(spec);
-  const ExtractionResult result = extract_ridges(source.surface, o.extraction);
+  for (const std::string& n : source.notices) std::cerr << "ridges: note: " << n << '\n';
+  ExtractionResult result = extract_ridges(source.surface, o.extraction);
+  to_world(result, source.world_from_field);
 
   Json src{{"kind", source.kind},
            {"iso", source.surface.iso},

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "convert_command.hpp"
 #include "extract_command.hpp"
 #include "probe_command.hpp"
 #include "ridges/ridges.h"
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   ridges::cli::add_probe_command(app);
   ridges::cli::add_extract_command(app);
+  ridges::cli::add_convert_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -5,16 +5,34 @@
 namespace ridges::cli {
 
 void SourceOptions::add_to(CLI::App& command) {
-  command.add_option("SOURCE", path, "Input file (.rbs volumetric B-spline model)");
+  command.add_option("SOURCE", path,
+                     "Input file: .vdb, .nrrd/.nhdr, .nii/.nii.gz, .raw, .obj/.ply/.off/.stl mesh, "
+                     ".xyz points, .rbs B-spline model");
   command.add_option("--polynomial", polynomial,
                      "Polynomial in x, y, z, e.g. 'x^4-5*x^2+y^4-5*y^2+z^4-5*z^2+11.8'");
   command.add_option("--box", box, "Box of the polynomial: XMIN XMAX YMIN YMAX ZMIN ZMAX")
       ->expected(6);
-  command.add_option("--iso", iso, "Isovalue a of the surface f = a")->capture_default_str();
+  iso_option = command.add_option("--iso", iso,
+                                  "Isovalue a of the surface f = a (default per source: 0 for "
+                                  "distance fields and polynomials, mid-range for volumes)");
   command
       .add_option("--interior", interior,
                   "Interior side: below (f < a) or above (f > a); default per source")
       ->check(CLI::IsMember({"below", "above"}));
+  command.add_option("--grid", grid, "VDB grid name (default: the first scalar grid)");
+  command
+      .add_option("--resolution", resolution,
+                  "Meshes and point clouds: voxels along the longest side")
+      ->capture_default_str();
+  command.add_option("--degree", degree, "B-spline degree of grid sources (3..7)")
+      ->capture_default_str();
+  command.add_option("--raw-size", raw_size, "Raw volumes: NX NY NZ")->expected(3);
+  command.add_option("--raw-type", raw_type,
+                     "Raw volumes: int8 uint8 int16 uint16 int32 uint32 float32 float64");
+  command.add_option("--raw-spacing", raw_spacing, "Raw volumes: voxel spacing SX SY SZ")
+      ->expected(3);
+  command.add_option("--raw-origin", raw_origin, "Raw volumes: origin X Y Z")->expected(3);
+  command.add_flag("--raw-big-endian", raw_big_endian, "Raw volumes: big-endian samples");
 }
 
 SourceSpec SourceOptions::spec() const {
@@ -25,7 +43,15 @@ SourceSpec SourceOptions::spec() const {
     s.box = Box{{box[0], box[2], box[4]}, {box[1], box[3], box[5]}};
     if (polynomial.empty()) throw Error("--box only applies to --polynomial");
   }
-  s.iso = iso;
+  if (iso_option && iso_option->count() > 0) s.iso = iso;
+  s.grid = grid;
+  s.resolution = resolution;
+  s.degree = degree;
+  if (!raw_size.empty()) s.raw.size = {raw_size[0], raw_size[1], raw_size[2]};
+  s.raw.type = raw_type;
+  if (!raw_spacing.empty()) s.raw.spacing = {raw_spacing[0], raw_spacing[1], raw_spacing[2]};
+  if (!raw_origin.empty()) s.raw.origin = {raw_origin[0], raw_origin[1], raw_origin[2]};
+  s.raw.big_endian = raw_big_endian;
   if (interior == "below") s.interior = Interior::Below;
   if (interior == "above") s.interior = Interior::Above;
   return s;

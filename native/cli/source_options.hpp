@@ -15,7 +15,15 @@ struct SourceOptions {
   std::string polynomial;
   std::vector<double> box;
   double iso = 0.0;
-  std::string interior;  // "", "below", "above"
+  CLI::Option* iso_option = nullptr;  // iso counts only when given
+  std::string interior;               // "", "below", "above"
+  std::string grid;
+  int resolution = 128;
+  int degree = 5;
+  std::vector<int> raw_size;
+  std::string raw_type;
+  std::vector<double> raw_spacing, raw_origin;
+  bool raw_big_endian = false;
 
   void add_to(CLI::App& command);
   SourceSpec spec() const;  // throws ridges::Error for inconsistent options

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <vector>
 
 namespace ridges {
@@ -17,6 +18,12 @@ class CoefficientSource {
   // Copies the block first .. first+count-1 (inside size()) into out, x fastest, then y, then z.
   // Called concurrently from many threads: must not modify shared state.
   virtual void gather(Index3 first, Index3 count, double* out) const = 0;
+  // For sparse stores: the cells c (reading coefficients c .. c + degree per axis) that can
+  // hold anything but the background; all others are uniform. Empty: every cell may.
+  virtual std::optional<std::vector<Index3>> candidate_cells(Index3 degree) const {
+    (void)degree;
+    return std::nullopt;
+  }
 };
 
 // Coefficients held in one dense array, x fastest.

@@ -157,7 +157,6 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   base.min_step = 1e-4 * max_step;
   base.max_turn = options.max_turn;
   base.tolerance = options.tolerance;
-  base.fd_step = 1e-5 * diagonal;
   base.umbilic_radius = umbilic_radius;
   base.junction_radius = 0.05 * max_step;
   base.max_points = options.max_points_per_ridge;

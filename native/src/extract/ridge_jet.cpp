@@ -31,24 +31,33 @@ RidgeJet ridge_values(const MongeJet& m, Vec3 p, Curvature c, const Vec3* orient
   return r;
 }
 
-bool evaluate_ridge_jet(const Surface& s, Vec3 p, Curvature c, const Vec3* orient, double fd_step,
-                        RidgeJet& out) {
+bool evaluate_ridge_jet(const Surface& s, Vec3 p, Curvature c, const Vec3* orient, RidgeJet& out) {
   MongeJet m;
   if (!compute_monge_jet(s.field->evaluate(p, 4), s.interior, m)) return false;
-  out = ridge_values(m, p, c, orient);
-  const Vec3 across = cross(m.normal, out.t);
-  double phi_side[2];
-  for (int side = 0; side < 2; ++side) {
-    const Vec3 q = p + (side ? -fd_step : fd_step) * across;
-    MongeJet mq;
-    if (!compute_monge_jet(s.field->evaluate(q, 4), s.interior, mq)) return false;
-    phi_side[side] = ridge_values(mq, q, c, &out.t).phi;
-  }
-  const double sep = out.separation();
-  const double along = sep != 0 ? out.P / sep : 0.0;
-  const double across_derivative = (phi_side[0] - phi_side[1]) / (2 * fd_step);
-  out.grad_phi = along * out.t + across_derivative * across;
+  out = ridge_jet(m, p, c, orient);
   return true;
+}
+
+RidgeJet ridge_jet(const MongeJet& m, Vec3 p, Curvature c, const Vec3* orient) {
+  RidgeJet out = ridge_values(m, p, c, orient);
+  // Surface gradient of phi from the Monge jet (second order expansion of k_i and first order of
+  // t_i in the principal frame, D = k1 - k2):
+  //   d phi1 / d t1 = P1 / D,          d phi1 / d t2 = c1 + 3 b1 b2 / D,
+  //   d phi2 / d t1 = c3 - 3 b1 b2 / D, d phi2 / d t2 = P2 / (k2 - k1).
+  const double D = m.k1 - m.k2;
+  if (!(D > 0)) {
+    out.grad_phi = {};
+    return out;
+  }
+  Vec3 g;
+  if (c == Curvature::Max)
+    g = (m.P1 / D) * m.t1 + (m.c[1] + 3 * m.b[1] * m.b[2] / D) * m.t2;
+  else
+    g = (m.c[3] - 3 * m.b[1] * m.b[2] / D) * m.t1 + (m.P2 / -D) * m.t2;
+  // phi was negated if t was flipped against the jet's own direction; so is its gradient.
+  const Vec3 own = c == Curvature::Max ? m.t1 : m.t2;
+  out.grad_phi = dot(own, out.t) < 0 ? -g : g;
+  return out;
 }
 
 }  // namespace ridges

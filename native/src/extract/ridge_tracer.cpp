@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "ridges/extract/cancel.hpp"
-#include "ridges/surface_projection.hpp"
 
 namespace ridges {
 
@@ -13,30 +12,39 @@ RidgeTracer::RidgeTracer(const Surface& s, const TraceSettings& settings,
     : s_(s), o_(settings), umbilics_(umbilics), traced_(traced), domain_(s.field->domain()) {}
 
 std::optional<RidgeJet> RidgeTracer::correct(Vec3 start, Vec3 orient) const {
-  ProjectionResult pr = try_project_to_surface(s_, start);
-  if (!pr.point) return std::nullopt;
-  Vec3 q = *pr.point;
+  // Newton on the two equations f = iso and phi = 0 at once: grad f is normal and grad_S phi
+  // tangent, so the least-norm step is the sum of the two one-dimensional Newton steps. One
+  // evaluation of the jet per iteration; phi off the surface is that of the level set through
+  // the point, which agrees with the surface's to first order.
   const double goal = 1e-3 * o_.tolerance * o_.diagonal;
-  RidgeJet r;
-  double last_distance = INFINITY;
-  for (int it = 0; it < 12; ++it) {
-    if (!evaluate_ridge_jet(s_, q, o_.curvature, &orient, o_.fd_step, r)) return std::nullopt;
-    const double d = r.distance_estimate();
-    if (d <= goal) return r;
-    // Converged as far as rounding allows.
-    if (d >= last_distance && d <= o_.tolerance * o_.diagonal) return r;
-    last_distance = d;
-    const Vec3 g = r.grad_phi;
-    const double gg = dot(g, g);
-    if (!(gg > 0) || d > 2 * o_.max_step) return std::nullopt;
-    pr = try_project_to_surface(s_, q - (r.phi / gg) * g);
-    if (!pr.point || !domain_.contains(*pr.point)) return std::nullopt;
-    q = *pr.point;
+  Vec3 q = start;
+  double last = INFINITY;
+  for (int it = 0; it < 16; ++it) {
+    if (!domain_.contains(q)) return std::nullopt;
+    const FieldJet jet = s_.field->evaluate(q, 4);
+    MongeJet m;
+    if (!compute_monge_jet(jet, s_.interior, m)) return std::nullopt;
+    RidgeJet r = ridge_jet(m, q, o_.curvature, &orient);
+    const double off_surface = std::abs(jet.value() - s_.iso) / m.gradient_norm;
+    const double off_ridge = r.distance_estimate();
+    const double worst = std::max(off_surface, off_ridge);
+    // On the surface to rounding (curvatures are evaluated there), on the ridge to well within
+    // the tolerance.
+    if (off_surface <= 1e-12 * o_.diagonal && off_ridge <= goal) return r;
+    // Stalled by rounding: accept if on the surface and within tolerance of the ridge.
+    if (worst >= last && off_ridge <= o_.tolerance * o_.diagonal &&
+        off_surface <= 1e-11 * o_.diagonal)
+      return r;
+    if (!std::isfinite(off_ridge) || off_ridge > 2 * o_.max_step) return std::nullopt;
+    last = worst;
+    const Vec3 g = jet.gradient();
+    const double gphi = dot(r.grad_phi, r.grad_phi);
+    q = q - ((jet.value() - s_.iso) / (m.gradient_norm * m.gradient_norm)) * g -
+        (r.phi / gphi) * r.grad_phi;
     orient = r.t;
     if (norm(q - start) > 3 * o_.max_step) return std::nullopt;
   }
-  return r.distance_estimate() <= o_.tolerance * o_.diagonal ? std::optional<RidgeJet>(r)
-                                                             : std::nullopt;
+  return std::nullopt;
 }
 
 Vec3 RidgeTracer::tangent(const RidgeJet& r, Vec3 previous) const {

@@ -37,7 +37,7 @@ template <typename G>
 double edge_root(G&& g, double g0, double g1) {
   double a = 0, b = 1, fa = g0, fb = g1;
   int side = 0;
-  for (int it = 0; it < 60 && b - a > 1e-15; ++it) {
+  for (int it = 0; it < 60 && b - a > 1e-12; ++it) {
     const double c = (a * fb - b * fa) / (fb - fa);
     const double fc = g(c);
     if (fc == 0) return c;

@@ -17,28 +17,49 @@ SurfaceCells find_surface_cells(const Surface& s, const std::atomic<bool>* cance
   SurfaceCells out;
   out.total = static_cast<long long>(n[0]) * n[1] * n[2];
 
-  // Per z-layer: the cells whose coefficient block straddles iso (the B-spline coefficients of a
-  // cell also bound it, and cost no extraction), then confirmed with the tighter Bezier range.
-  std::vector<std::vector<Index3>> layers(n[2]);
-  std::vector<double> layer_min(n[2], std::numeric_limits<double>::infinity());
-  std::vector<double> layer_max(n[2], -std::numeric_limits<double>::infinity());
-  tbb::parallel_for(0, n[2], [&](int z) {
-    check_cancel(cancel);
-    std::vector<double> block(static_cast<std::size_t>(deg[0] + 1) * (deg[1] + 1) * (deg[2] + 1));
-    for (int y = 0; y < n[1]; ++y)
-      for (int x = 0; x < n[0]; ++x) {
-        Index3 first;
-        const Index3 cell{x, y, z};
-        for (int a = 0; a < 3; ++a) first[a] = f.knots(a).cell_span(cell[a]) - deg[a];
-        f.coefficients().gather(first, {deg[0] + 1, deg[1] + 1, deg[2] + 1}, block.data());
-        const auto [lo, hi] = std::minmax_element(block.begin(), block.end());
-        layer_min[z] = std::min(layer_min[z], *lo);
-        layer_max[z] = std::max(layer_max[z], *hi);
-        if (!(*lo <= s.iso && s.iso <= *hi)) continue;
-        const BezierCell bc = f.bezier_cell(cell);
-        if (bc.min <= s.iso && s.iso <= bc.max) layers[z].push_back(cell);
+  // A cell can hold the surface only if its coefficient block (the B-spline coefficients of a
+  // cell also bound it, and cost no extraction) straddles iso; confirmed with the tighter Bezier
+  // range. Sparse stores name the cells worth looking at; dense ones are scanned layer by layer.
+  const std::optional<std::vector<Index3>> candidates = f.coefficients().candidate_cells(deg);
+  const int layers_count = candidates ? 64 : n[2];
+  std::vector<std::vector<Index3>> layers(layers_count);
+  std::vector<double> layer_min(layers_count, std::numeric_limits<double>::infinity());
+  std::vector<double> layer_max(layers_count, -std::numeric_limits<double>::infinity());
+  auto visit = [&](const Index3& cell, int layer, std::vector<double>& block) {
+    Index3 first;
+    for (int a = 0; a < 3; ++a) first[a] = f.knots(a).cell_span(cell[a]) - deg[a];
+    f.coefficients().gather(first, {deg[0] + 1, deg[1] + 1, deg[2] + 1}, block.data());
+    const auto [lo, hi] = std::minmax_element(block.begin(), block.end());
+    layer_min[layer] = std::min(layer_min[layer], *lo);
+    layer_max[layer] = std::max(layer_max[layer], *hi);
+    if (!(*lo <= s.iso && s.iso <= *hi)) return;
+    const BezierCell bc = f.bezier_cell(cell);
+    if (bc.min <= s.iso && s.iso <= bc.max) layers[layer].push_back(cell);
+  };
+  const std::size_t block_size = static_cast<std::size_t>(deg[0] + 1) * (deg[1] + 1) * (deg[2] + 1);
+  if (candidates) {
+    out.examined = static_cast<long long>(candidates->size());
+    const std::size_t chunk = (candidates->size() + layers_count - 1) / layers_count;
+    tbb::parallel_for(0, layers_count, [&](int layer) {
+      check_cancel(cancel);
+      std::vector<double> block(block_size);
+      const std::size_t begin = layer * chunk, end = std::min(candidates->size(), begin + chunk);
+      for (std::size_t i = begin; i < end; ++i) {
+        const Index3& c = (*candidates)[i];
+        if (c[0] < 0 || c[1] < 0 || c[2] < 0 || c[0] >= n[0] || c[1] >= n[1] || c[2] >= n[2])
+          continue;
+        visit(c, layer, block);
       }
-  });
+    });
+  } else {
+    out.examined = out.total;
+    tbb::parallel_for(0, n[2], [&](int z) {
+      check_cancel(cancel);
+      std::vector<double> block(block_size);
+      for (int y = 0; y < n[1]; ++y)
+        for (int x = 0; x < n[0]; ++x) visit({x, y, z}, z, block);
+    });
+  }
   out.field_min = *std::min_element(layer_min.begin(), layer_min.end());
   out.field_max = *std::max_element(layer_max.begin(), layer_max.end());
   for (auto& layer : layers) out.retained.insert(out.retained.end(), layer.begin(), layer.end());

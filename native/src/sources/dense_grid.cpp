@@ -29,13 +29,24 @@ Box grid_field_domain(const DenseGrid& grid, int degree) {
   return box;
 }
 
+BSplineField make_uniform_field(std::shared_ptr<const CoefficientSource> coefficients,
+                                Vec3 spacing, Vec3 origin, int degree) {
+  DenseGrid geometry;
+  geometry.size = coefficients->size();
+  geometry.spacing = spacing;
+  geometry.origin = origin;
+  const Box box = grid_field_domain(geometry, degree);
+  std::array<KnotVector, 3> knots = {
+      KnotVector::uniform(degree, geometry.size[0], box.lo.x, box.hi.x),
+      KnotVector::uniform(degree, geometry.size[1], box.lo.y, box.hi.y),
+      KnotVector::uniform(degree, geometry.size[2], box.lo.z, box.hi.z)};
+  return BSplineField(std::move(knots), std::move(coefficients));
+}
+
 BSplineField make_grid_field(const DenseGrid& grid, int degree) {
-  const Box box = grid_field_domain(grid, degree);
-  std::array<KnotVector, 3> knots = {KnotVector::uniform(degree, grid.size[0], box.lo.x, box.hi.x),
-                                     KnotVector::uniform(degree, grid.size[1], box.lo.y, box.hi.y),
-                                     KnotVector::uniform(degree, grid.size[2], box.lo.z, box.hi.z)};
-  return BSplineField(std::move(knots),
-                      std::make_shared<DenseCoefficients>(grid.size, grid.values));
+  grid_field_domain(grid, degree);  // validates the geometry before the copy
+  return make_uniform_field(std::make_shared<DenseCoefficients>(grid.size, grid.values),
+                            grid.spacing, grid.origin, degree);
 }
 
 }  // namespace ridges

@@ -28,10 +28,11 @@ struct RidgeJet {
 // The part that needs only the Monge jet at p: t, k, k_other, phi, P (grad_phi left zero).
 RidgeJet ridge_values(const MongeJet& m, Vec3 p, Curvature c, const Vec3* orient);
 
-// Full evaluation at p (on, or very near, the surface). The component of grad_phi along t is
-// analytic, P / (k_i - k_j); the one across it is a central difference of phi over +-fd_step
-// on the level sets through the offset points. False where the gradient of f vanishes.
-bool evaluate_ridge_jet(const Surface& s, Vec3 p, Curvature c, const Vec3* orient, double fd_step,
-                        RidgeJet& out);
+// Full evaluation at p (on, or very near, the surface), grad_phi included, analytic from the
+// 4th-order Monge jet (see ridge_jet.cpp). False where the gradient of f vanishes; grad_phi is
+// zero at umbilics.
+bool evaluate_ridge_jet(const Surface& s, Vec3 p, Curvature c, const Vec3* orient, RidgeJet& out);
+// The same from a Monge jet already computed at p.
+RidgeJet ridge_jet(const MongeJet& m, Vec3 p, Curvature c, const Vec3* orient);
 
 }  // namespace ridges

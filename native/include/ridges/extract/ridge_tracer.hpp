@@ -19,7 +19,6 @@ struct TraceSettings {
   double max_step = 0.01, min_step = 1e-5;
   double max_turn = 0.03;          // radians per step
   double tolerance = 1e-6;         // on the residual (distance / diagonal)
-  double fd_step = 1e-5;           // for the across-ridge derivative of phi
   double umbilic_radius = 0.02;    // snap to an umbilic closer than this
   double junction_radius = 0.001;  // another ridge closer than this ends the trace
   int max_points = 200000;

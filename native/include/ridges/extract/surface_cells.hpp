@@ -11,8 +11,9 @@
 namespace ridges {
 
 struct SurfaceCells {
-  std::vector<Index3> retained;  // in z, y, x order
-  long long total = 0;
+  std::vector<Index3> retained;         // in z, y, x order
+  long long total = 0;                  // all knot-span cells of the field
+  long long examined = 0;               // those looked at: all, or a sparse store's candidates
   double field_min = 0, field_max = 0;  // bounds of f over the whole domain
 };
 

@@ -21,6 +21,11 @@ struct DenseGrid {
 // (degree-1)/2 voxels on each side. Throws ridges::Error for too small a grid, bad spacing, NaN.
 BSplineField make_grid_field(const DenseGrid& grid, int degree = kDefaultFieldDegree);
 
+// The same for any coefficient store laid out as a uniform grid: coefficient (0, 0, 0) sits at
+// `origin`, neighbours `spacing` apart.
+BSplineField make_uniform_field(std::shared_ptr<const CoefficientSource> coefficients, Vec3 spacing,
+                                Vec3 origin, int degree = kDefaultFieldDegree);
+
 // The domain make_grid_field gives a grid of that geometry.
 Box grid_field_domain(const DenseGrid& grid, int degree = kDefaultFieldDegree);
 

@@ -1,0 +1,29 @@
+#include "convert_command.hpp"
+
+#include <iostream>
+#include <memory>
+
+#include "ridges/io/result_files.hpp"
+#include "ridges/sources/convert.hpp"
+#include "source_options.hpp"
+
+namespace ridges::cli {
+
+void add_convert_command(CLI::App& app) {
+  struct Options {
+    SourceOptions source;
+    std::string output;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "convert", "Write a volume, mesh or point cloud as a float VDB grid (for Blender's Volume)");
+  o->source.add_to(*cmd);
+  cmd->add_option("OUTPUT", o->output, "Output .vdb file")->required();
+  cmd->callback([o] {
+    check_writable(o->output);
+    for (const std::string& n : convert_to_vdb(o->source.spec(), o->output))
+      std::cerr << "ridges: note: " << n << '\n';
+  });
+}
+
+}  // namespace ridges::cli
