@@ -18,6 +18,7 @@ struct ExtractCommandOptions {
   ExtractionOptions extraction;
   std::string curvatures = "both";
   std::string json_path, vtk_path, obj_path;
+  CLI::Option* flat_option = nullptr;
 };
 
 void run_extract(ExtractCommandOptions& o) {
@@ -31,6 +32,7 @@ void run_extract(ExtractCommandOptions& o) {
   const SourceSpec spec = o.source.spec();
   const LoadedSource source = load_source(spec);
   for (const std::string& n : source.notices) std::cerr << "ridges: note: " << n << '\n';
+  if (o.flat_option->count() == 0) o.extraction.flat_curvature = source.flat_curvature;
   ExtractionResult result = extract_ridges(source.surface, o.extraction);
   to_world(result, source.world_from_field);
 
@@ -49,7 +51,8 @@ void run_extract(ExtractCommandOptions& o) {
   Json params{{"curvatures", o.curvatures},     {"tolerance", e.tolerance},
               {"max_step", e.max_step},         {"max_turn", e.max_turn},
               {"seed_spacing", e.seed_spacing}, {"min_length", e.min_length},
-              {"min_strength", e.min_strength}, {"threads", result.stats.threads}};
+              {"min_strength", e.min_strength}, {"flat_curvature", e.flat_curvature},
+              {"threads", result.stats.threads}};
   if (!o.json_path.empty()) {
     const std::string text = result_to_json(result, src, params).dump(1) + "\n";
     if (o.json_path == "-")
@@ -93,6 +96,10 @@ void add_extract_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--min-strength", e.min_strength, "Drop ridges weaker than this")
       ->capture_default_str();
+  o->flat_option = cmd->add_option(
+      "--flat-curvature", e.flat_curvature,
+      "Ignore flat parts: |k1|, |k2| below this times 1/diagonal (default: 0.5 for meshes and "
+      "point clouds, 0 otherwise)");
   cmd->add_option("--threads", e.threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->callback([o] { run_extract(*o); });
 }

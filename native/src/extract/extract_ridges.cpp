@@ -2,6 +2,7 @@
 
 #include <tbb/global_control.h>
 #include <tbb/info.h>
+#include <tbb/parallel_for.h>
 #include <tbb/task_group.h>
 
 #include <algorithm>
@@ -41,6 +42,7 @@ void validate(const ExtractionOptions& o) {
   if (!(o.tolerance > 0 && o.tolerance < 1)) throw Error("tolerance must be in (0, 1)");
   if (!(o.max_step >= 0) || !(o.seed_spacing >= 0)) throw Error("step sizes must be >= 0");
   if (!(o.max_turn > 0 && o.max_turn < 1)) throw Error("max_turn must be in (0, 1) radians");
+  if (!(o.flat_curvature >= 0)) throw Error("flat_curvature must be >= 0");
   if (!(o.min_length >= 0) || !(o.min_strength >= 0))
     throw Error("minimum length and strength must be >= 0");
   if (!o.max_ridges && !o.min_ridges) throw Error("no curvature selected (max, min or both)");
@@ -96,7 +98,7 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   const double diagonal = field.domain().diagonal();
   const double knot_span = smallest_knot_span(field);
   const double max_step =
-      options.max_step > 0 ? options.max_step * diagonal : std::min(diagonal / 150, knot_span);
+      options.max_step > 0 ? options.max_step * diagonal : std::min(diagonal / 150, 2 * knot_span);
   const double seed_spacing = options.seed_spacing > 0 ? options.seed_spacing * diagonal
                                                        : std::min(diagonal / 96, knot_span);
 
@@ -111,6 +113,7 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   seed_options.spacing = seed_spacing;
   seed_options.diagonal = diagonal;
   seed_options.gradient_floor = 1e-9 * (cells.field_max - cells.field_min) / diagonal;
+  seed_options.flat_curvature = options.flat_curvature / diagonal;
   seed_options.curvature[0] = options.max_ridges;
   seed_options.curvature[1] = options.min_ridges;
   seed_options.cancel = options.cancel;
@@ -147,8 +150,15 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   // 3. Umbilics: merged, classified, with the directions of the ridges through them.
   const double umbilic_radius = 2 * max_step;
   if (!stats.non_generic || trace_curvature[0] || trace_curvature[1]) {
-    for (const Vec3& p : merge_points(seeds.umbilics, 1e-7 * diagonal))
-      result.umbilics.push_back(classify_umbilic(surface, p, 0.5 * umbilic_radius));
+    const std::vector<Vec3> found = merge_points(seeds.umbilics, 1e-7 * diagonal);
+    result.umbilics.resize(found.size());
+    tbb::parallel_for(std::size_t{0}, found.size(), [&](std::size_t i) {
+      check_cancel(options.cancel);
+      result.umbilics[i] = classify_umbilic(surface, found[i], 0.5 * umbilic_radius);
+    });
+    // Umbilics of flat regions are noise.
+    const double flat = options.flat_curvature / diagonal;
+    std::erase_if(result.umbilics, [&](const Umbilic& u) { return std::abs(u.k) < flat; });
   }
   std::vector<RaySeed> rays;
   TraceSettings base;
@@ -159,10 +169,14 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   base.tolerance = options.tolerance;
   base.umbilic_radius = umbilic_radius;
   base.junction_radius = 0.05 * max_step;
+  base.flat_curvature = options.flat_curvature / diagonal;
   base.max_points = options.max_points_per_ridge;
   base.cancel = options.cancel;
   SegmentIndex empty(max_step);
-  for (std::size_t ui = 0; ui < result.umbilics.size(); ++ui) {
+  // Where the ridges leave each umbilic (in parallel; kept in umbilic order).
+  std::vector<std::vector<RaySeed>> rays_of(result.umbilics.size());
+  tbb::parallel_for(std::size_t{0}, result.umbilics.size(), [&](std::size_t ui) {
+    check_cancel(options.cancel);
     const Umbilic& u = result.umbilics[ui];
     for (const UmbilicRay& ray : umbilic_rays(surface, u.position, umbilic_radius)) {
       if (!trace_curvature[ray.curvature == Curvature::Max ? 0 : 1]) continue;
@@ -171,9 +185,10 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
       RidgeTracer probe(surface, ts, result.umbilics, empty);
       std::optional<RidgeJet> r = probe.correct(ray.point, ray.orient);
       if (r && norm(r->position - ray.point) < 0.3 * umbilic_radius)
-        rays.push_back({ray.curvature, *r, normalized(r->position - u.position), ui});
+        rays_of[ui].push_back({ray.curvature, *r, normalized(r->position - u.position), ui});
     }
-  }
+  });
+  for (const auto& list : rays_of) rays.insert(rays.end(), list.begin(), list.end());
   stats.seeds["umbilic-ray"] = static_cast<long long>(rays.size());
   stats.seeds["umbilic"] = static_cast<long long>(result.umbilics.size());
   timer.stage("umbilics");

@@ -75,6 +75,7 @@ RidgeTracer::Half RidgeTracer::trace_half(const RidgeJet& start, Vec3 direction,
   double h = 0.25 * o_.max_step;
   double travelled = 0;
   const double scale_floor = 1.0 / o_.diagonal;
+  SegmentIndex own(o_.max_step);
   for (;;) {
     check_cancel(o_.cancel);
     if (static_cast<int>(half.points.size()) >= o_.max_points) {
@@ -120,11 +121,16 @@ RidgeTracer::Half RidgeTracer::trace_half(const RidgeJet& start, Vec3 direction,
     }
     travelled += norm(next.position - cur.position);
 
-    // An umbilic ahead ends the ridge there.
+    // An umbilic ahead ends the ridge there: one that the ridge heads into (its tangent line
+    // passes close by), not one it merely passes.
     for (const Umbilic& u : umbilics_) {
       if (&u == from && travelled < 2 * o_.umbilic_radius) continue;
-      if (point_segment_distance(u.position, cur.position, next.position) < o_.umbilic_radius ||
-          norm(next.position - u.position) < o_.umbilic_radius) {
+      const Vec3 to_u = u.position - next.position;
+      const double d = norm(to_u);
+      if (d >= o_.umbilic_radius) continue;
+      const double along = dot(to_u, next_tangent);
+      const double miss = norm(to_u - along * next_tangent);
+      if ((along > 0 && miss < 0.5 * o_.umbilic_radius) || d < 0.3 * o_.umbilic_radius) {
         RidgeJet at = next;
         at.position = u.position;
         at.k = at.k_other = u.k;
@@ -137,7 +143,8 @@ RidgeTracer::Half RidgeTracer::trace_half(const RidgeJet& start, Vec3 direction,
     }
     // k1 = k2 away from any known umbilic: the ridge is not defined here.
     const double scale = std::abs(next.k) + std::abs(next.k_other) + scale_floor;
-    if (std::abs(next.separation()) < 1e-6 * scale) {
+    if (std::abs(next.separation()) < 1e-6 * scale ||
+        std::max(std::abs(next.k), std::abs(next.k_other)) < o_.flat_curvature) {
       half.end = EndReason::Degenerate;
       return half;
     }
@@ -154,6 +161,15 @@ RidgeTracer::Half RidgeTracer::trace_half(const RidgeJet& start, Vec3 direction,
       half.end = EndReason::Junction;
       return half;
     }
+    // Running into its own earlier part (a ridge wandering where directions are ill-defined):
+    // segments are grouped by 8 points, the current and previous groups excluded.
+    const int group = static_cast<int>(half.points.size()) / 8;
+    if (group >= 3 &&
+        own.distance(next.position, o_.junction_radius, group - 1) < o_.junction_radius) {
+      half.end = EndReason::Junction;
+      return half;
+    }
+    own.add_polyline({cur.position, next.position}, group);
     cur = next;
     heading = next_tangent;
     if (turn < o_.max_turn / 3) h = std::min(1.5 * h, o_.max_step);

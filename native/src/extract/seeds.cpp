@@ -180,7 +180,8 @@ class UnitSampler {
     } else {
       const MongeJet& m = sample.m;
       const double scale = std::abs(m.k1) + std::abs(m.k2) + 1.0 / o_.diagonal;
-      sample.umbilic_like = m.k1 - m.k2 < 1e-6 * scale;
+      sample.umbilic_like = m.k1 - m.k2 < 1e-6 * scale ||
+                            std::max(std::abs(m.k1), std::abs(m.k2)) < o_.flat_curvature;
       if (sample.umbilic_like) ++out_.umbilic_like;
       for (int c = 0; c < 2; ++c)
         if (std::abs(c == 0 ? m.phi1 : m.phi2) < 1e-7 * scale * scale) ++out_.ridge_everywhere[c];

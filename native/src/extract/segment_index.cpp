@@ -30,7 +30,7 @@ void SegmentIndex::add_polyline(const std::vector<Vec3>& points, int ridge_id) {
   }
 }
 
-double SegmentIndex::distance(Vec3 p, double radius, int exclude) const {
+double SegmentIndex::distance(Vec3 p, double radius, int ignore_from) const {
   double best = radius;
   const std::int64_t c[3] = {static_cast<std::int64_t>(std::floor(p.x / cell_)),
                              static_cast<std::int64_t>(std::floor(p.y / cell_)),
@@ -41,7 +41,7 @@ double SegmentIndex::distance(Vec3 p, double radius, int exclude) const {
         auto range = cells_.equal_range(key(x, y, z));
         for (auto it = range.first; it != range.second; ++it) {
           const Segment& s = segments_[it->second];
-          if (s.ridge == exclude) continue;
+          if (s.ridge >= ignore_from) continue;
           best = std::min(best, point_segment_distance(p, s.a, s.b));
         }
       }

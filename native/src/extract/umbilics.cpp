@@ -50,10 +50,11 @@ std::vector<UmbilicRay> umbilic_rays(const Surface& s, Vec3 position, double rad
   MongeJet m0;
   if (!compute_monge_jet(s.field->evaluate(position, 4), s.interior, m0)) return out;
   const Vec3 e1 = m0.t1, e2 = m0.t2;
+  // Circle points in the tangent plane, not projected: phi off the surface is that of the level
+  // set through the point, close enough to locate the sign changes; the corrector then puts each
+  // seed on the surface.
   auto circle_point = [&](double theta) -> std::optional<Vec3> {
-    return try_project_to_surface(s,
-                                  position + radius * (std::cos(theta) * e1 + std::sin(theta) * e2))
-        .point;
+    return position + radius * (std::cos(theta) * e1 + std::sin(theta) * e2);
   };
   for (Curvature c : {Curvature::Max, Curvature::Min}) {
     const bool max = c == Curvature::Max;
@@ -71,7 +72,7 @@ std::vector<UmbilicRay> umbilic_rays(const Surface& s, Vec3 position, double rad
       t = tn;
       return phi;
     };
-    const int samples = 180;
+    const int samples = 90;
     Vec3 t = max ? m0.t1 : m0.t2;
     {  // start with the direction found at the first sample
       const std::optional<Vec3> p = circle_point(0);
@@ -91,7 +92,7 @@ std::vector<UmbilicRay> umbilic_rays(const Surface& s, Vec3 position, double rad
         // Bisect in theta, carrying t from the bracket's start.
         double a = th0, b = th1, fa = *prev;
         Vec3 ta = t_prev;
-        for (int k = 0; k < 40; ++k) {
+        for (int k = 0; k < 24; ++k) {
           const double mid = 0.5 * (a + b);
           Vec3 tm = ta;
           const std::optional<double> fm = phi_at(mid, tm);

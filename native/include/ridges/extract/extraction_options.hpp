@@ -11,7 +11,7 @@ struct ExtractionOptions {
   bool min_ridges = true;  // trace ridges of k2
   // Every output point has residual |phi| / |grad_S phi| / diagonal below this.
   double tolerance = 1e-6;
-  // Largest step along a ridge (0: automatic, the smaller of diagonal / 150 and one knot span).
+  // Largest step along a ridge (0: automatic, the smaller of diagonal / 150 and two knot spans).
   double max_step = 0;
   // Largest turning of the ridge tangent per step, radians: bounds the polyline's chord error.
   double max_turn = 0.03;
@@ -20,6 +20,11 @@ struct ExtractionOptions {
   // Ridges shorter than this (fraction of the diagonal) or weaker than min_strength are dropped.
   double min_length = 0;
   double min_strength = 0;
+  // Where both |k1| and |k2| are below this (in units of 1 / diagonal) the surface counts as
+  // flat: planar faces of CAD parts and meshes, where curvature directions are noise. No seeds
+  // or umbilics are taken there and ridges end there ("degenerate"). 0 disables; front ends use
+  // the source's suggestion (LoadedSource::flat_curvature) unless the user sets it.
+  double flat_curvature = 0;
   int max_points_per_ridge = 200000;
   int threads = 0;  // 0: all cores
   // Set from another thread to stop early; extract_ridges then throws ridges::Cancelled.

@@ -21,6 +21,7 @@ struct TraceSettings {
   double tolerance = 1e-6;         // on the residual (distance / diagonal)
   double umbilic_radius = 0.02;    // snap to an umbilic closer than this
   double junction_radius = 0.001;  // another ridge closer than this ends the trace
+  double flat_curvature = 0;       // |k1|, |k2| both below this: flat, the trace ends
   int max_points = 200000;
   const std::atomic<bool>* cancel = nullptr;
 };

@@ -21,6 +21,7 @@ struct SeedOptions {
   double diagonal = 1;
   // A sample whose |grad f| is below this has no usable tangent plane (skipped and counted).
   double gradient_floor = 0;
+  double flat_curvature = 0;         // absolute: samples with |k1|, |k2| below it are skipped
   bool curvature[2] = {true, true};  // max, min
   const std::atomic<bool>* cancel = nullptr;
 };

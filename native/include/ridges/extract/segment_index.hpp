@@ -1,6 +1,7 @@
 // A uniform hash grid of polyline segments, for "is this point on an already traced ridge?".
 #pragma once
 
+#include <climits>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -14,9 +15,9 @@ class SegmentIndex {
   explicit SegmentIndex(double cell_size) : cell_(cell_size) {}
 
   void add_polyline(const std::vector<Vec3>& points, int ridge_id);
-  // Distance from p to the nearest segment (of a ridge other than `exclude`), if below `radius`
-  // (radius <= cell size); otherwise a value >= radius.
-  double distance(Vec3 p, double radius, int exclude = -1) const;
+  // Distance from p to the nearest segment whose ridge id is below `ignore_from`, if below
+  // `radius` (radius <= cell size); otherwise a value >= radius.
+  double distance(Vec3 p, double radius, int ignore_from = INT_MAX) const;
 
  private:
   struct Segment {

@@ -38,6 +38,9 @@ struct LoadedSource {
   std::string kind;                  // polynomial, bspline-model, vdb, mesh, points, nrrd, ...
   Similarity world_from_field;       // results are mapped by it to the source's world
   std::vector<std::string> notices;  // things the user should know (defaults taken, repairs)
+  // Suggested ExtractionOptions::flat_curvature: meshes and point clouds have planar parts whose
+  // curvature directions are noise; analytic and volume sources get 0.
+  double flat_curvature = 0;
 };
 
 // File types by extension: .rbs, .vdb, .nrrd/.nhdr, .nii/.nii.gz, .raw, .obj/.ply/.off/.stl

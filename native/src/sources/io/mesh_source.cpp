@@ -191,6 +191,7 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec) {
   out.surface.iso = spec.iso.value_or(g.iso);
   out.surface.interior = spec.interior.value_or(Interior::Below);
   out.kind = "mesh";
+  out.flat_curvature = 0.5;
   out.notices = std::move(g.notices);
   return out;
 }
@@ -291,6 +292,7 @@ LoadedSource points_to_surface(const std::vector<Vec3>& pts, const SourceSpec& s
   out.surface.iso = spec.iso.value_or(g.iso);
   out.surface.interior = spec.interior.value_or(Interior::Below);
   out.kind = "points";
+  out.flat_curvature = 0.5;
   out.notices = std::move(g.notices);
   return out;
 }
