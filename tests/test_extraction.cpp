@@ -23,29 +23,13 @@ namespace {
 using test::Ellipsoid;
 
 // Body frame <-> world frame of a rotated ellipsoid.
-struct Frame {
-  double r[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  Vec3 to_world(Vec3 v) const {
-    return {r[0][0] * v.x + r[0][1] * v.y + r[0][2] * v.z,
-            r[1][0] * v.x + r[1][1] * v.y + r[1][2] * v.z,
-            r[2][0] * v.x + r[2][1] * v.y + r[2][2] * v.z};
-  }
-  Vec3 to_body(Vec3 v) const {
-    return {r[0][0] * v.x + r[1][0] * v.y + r[2][0] * v.z,
-            r[0][1] * v.x + r[1][1] * v.y + r[2][1] * v.z,
-            r[0][2] * v.x + r[1][2] * v.y + r[2][2] * v.z};
-  }
+struct Frame : test::Rotation {
+  Vec3 to_world(Vec3 v) const { return apply(v); }
+  Vec3 to_body(Vec3 v) const { return apply_inverse(v); }
 };
 
 Frame random_frame(std::mt19937_64& rng) {
-  std::normal_distribution<double> n(0, 1);
-  double q[4] = {n(rng), n(rng), n(rng), n(rng)};
-  const double l = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  for (double& v : q) v /= l;
-  const double w = q[0], x = q[1], y = q[2], z = q[3];
-  return {{{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
-           {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
-           {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}}};
+  return {test::random_rotation(rng)};
 }
 
 // f(R^T x) as text: the body coordinate u_i = sum_j R_ji x_j.

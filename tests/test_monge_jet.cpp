@@ -146,30 +146,10 @@ TEST(MongeJet, PrincipalEllipsesAreRidgesOfTheDocumentedTypes) {
   }
 }
 
-struct Rotation {
-  double r[3][3];
-  Vec3 apply(Vec3 v) const {
-    return {r[0][0] * v.x + r[0][1] * v.y + r[0][2] * v.z,
-            r[1][0] * v.x + r[1][1] * v.y + r[1][2] * v.z,
-            r[2][0] * v.x + r[2][1] * v.y + r[2][2] * v.z};
-  }
-};
-
-Rotation random_rotation(std::mt19937_64& rng) {
-  std::normal_distribution<double> n(0, 1);
-  double q[4] = {n(rng), n(rng), n(rng), n(rng)};
-  const double l = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  for (double& v : q) v /= l;
-  const double w = q[0], x = q[1], y = q[2], z = q[3];
-  return {{{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
-           {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
-           {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}}};
-}
-
 TEST(MongeJet, RotatedEllipsoidHasTheSameInvariantsAtCorrespondingPoints) {
   std::mt19937_64 rng(14);
   for (int trial = 0; trial < 3; ++trial) {
-    const Rotation R = random_rotation(rng);
+    const test::Rotation R = test::random_rotation(rng);
     // f(R^T x): the body coordinate u_i = sum_j R_ji x_j.
     std::string text;
     const double axes[3] = {kEllipsoid.a, kEllipsoid.b, kEllipsoid.c};

@@ -27,6 +27,32 @@ inline Vec3 random_unit(std::mt19937_64& rng) {
   }
 }
 
+// A rotation matrix, and a random one from a uniformly random unit quaternion.
+struct Rotation {
+  double r[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  Vec3 apply(Vec3 v) const {
+    return {r[0][0] * v.x + r[0][1] * v.y + r[0][2] * v.z,
+            r[1][0] * v.x + r[1][1] * v.y + r[1][2] * v.z,
+            r[2][0] * v.x + r[2][1] * v.y + r[2][2] * v.z};
+  }
+  Vec3 apply_inverse(Vec3 v) const {
+    return {r[0][0] * v.x + r[1][0] * v.y + r[2][0] * v.z,
+            r[0][1] * v.x + r[1][1] * v.y + r[2][1] * v.z,
+            r[0][2] * v.x + r[1][2] * v.y + r[2][2] * v.z};
+  }
+};
+
+inline Rotation random_rotation(std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0, 1);
+  double q[4] = {n(rng), n(rng), n(rng), n(rng)};
+  const double l = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  for (double& v : q) v /= l;
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  return {{{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
+           {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
+           {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}}};
+}
+
 // Ellipsoid x^2/a^2 + y^2/b^2 + z^2/c^2 = 1 with interior normals (convex positive).
 struct Ellipsoid {
   double a, b, c;

@@ -59,12 +59,6 @@ namespace {
 double angle_between(Vec3 a, Vec3 b) {
   return std::atan2(norm(cross(a, b)), dot(a, b));
 }
-double point_segment_distance(Vec3 p, Vec3 a, Vec3 b) {
-  const Vec3 ab = b - a;
-  const double len2 = dot(ab, ab);
-  const double t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  return norm(p - (a + t * ab));
-}
 }  // namespace
 
 RidgeTracer::Half RidgeTracer::trace_half(const RidgeJet& start, Vec3 direction, bool may_close,

@@ -5,14 +5,12 @@
 
 namespace ridges {
 
-namespace {
 double point_segment_distance(Vec3 p, Vec3 a, Vec3 b) {
   const Vec3 ab = b - a;
   const double len2 = dot(ab, ab);
   const double t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
   return norm(p - (a + t * ab));
 }
-}  // namespace
 
 void SegmentIndex::add_polyline(const std::vector<Vec3>& points, int ridge_id) {
   for (std::size_t i = 0; i + 1 < points.size(); ++i) {

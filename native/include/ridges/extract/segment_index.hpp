@@ -10,6 +10,9 @@
 
 namespace ridges {
 
+// Distance from p to the segment [a, b].
+double point_segment_distance(Vec3 p, Vec3 a, Vec3 b);
+
 class SegmentIndex {
  public:
   explicit SegmentIndex(double cell_size) : cell_(cell_size) {}

@@ -6,6 +6,7 @@
 #include "ridges/error.hpp"
 #include "ridges/sources/vdb_source.hpp"
 #include "ridges/sources/volume_files.hpp"
+#include "vdb_files.hpp"
 
 namespace ridges {
 
@@ -17,15 +18,6 @@ std::string lower_name(const std::string& path) {
 }
 bool ends_with(const std::string& s, const std::string& e) {
   return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
-}
-void write_grid(openvdb::GridBase::Ptr grid, const std::string& path) {
-  try {
-    openvdb::io::File file(path);
-    file.write({grid});
-    file.close();
-  } catch (const openvdb::Exception& e) {
-    throw Error(path + ": cannot write VDB (" + e.what() + ")");
-  }
 }
 }  // namespace
 
@@ -62,7 +54,7 @@ std::vector<std::string> convert_to_vdb(const SourceSpec& in, const std::string&
   }
   g.grid->setName("surface");
   g.grid->setGridClass(openvdb::GRID_LEVEL_SET);
-  write_grid(g.grid, output);
+  write_vdb_grid(g.grid, output);
   return g.notices;
 }
 

@@ -20,15 +20,11 @@
 #include "mesh_grids.hpp"
 #include "ridges/error.hpp"
 #include "vdb_field.hpp"
+#include "vdb_files.hpp"
 
 namespace ridges {
 
 namespace {
-
-void initialize_openvdb() {
-  static std::once_flag once;
-  std::call_once(once, [] { openvdb::initialize(); });
-}
 
 double physical_memory_bytes() {
   return static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
@@ -185,15 +181,19 @@ MeshGrid mesh_level_set(const TriangleMesh& mesh, const SourceSpec& spec) {
   return out;
 }
 
-LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec) {
-  MeshGrid g = mesh_level_set(mesh, spec);
+// A level set from a mesh or points as a surface source (interior below, flat parts ignored).
+static LoadedSource level_set_source(MeshGrid&& g, const SourceSpec& spec, const char* kind) {
   LoadedSource out = vdb_grid_source<openvdb::FloatGrid>(g.grid, spec.degree);
   out.surface.iso = spec.iso.value_or(g.iso);
   out.surface.interior = spec.interior.value_or(Interior::Below);
-  out.kind = "mesh";
+  out.kind = kind;
   out.flat_curvature = 0.5;
   out.notices = std::move(g.notices);
   return out;
+}
+
+LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec) {
+  return level_set_source(mesh_level_set(mesh, spec), spec, "mesh");
 }
 
 namespace {
@@ -287,14 +287,7 @@ MeshGrid points_level_set(const std::vector<Vec3>& pts, const SourceSpec& spec) 
 }
 
 LoadedSource points_to_surface(const std::vector<Vec3>& pts, const SourceSpec& spec) {
-  MeshGrid g = points_level_set(pts, spec);
-  LoadedSource out = vdb_grid_source<openvdb::FloatGrid>(g.grid, spec.degree);
-  out.surface.iso = spec.iso.value_or(g.iso);
-  out.surface.interior = spec.interior.value_or(Interior::Below);
-  out.kind = "points";
-  out.flat_curvature = 0.5;
-  out.notices = std::move(g.notices);
-  return out;
+  return level_set_source(points_level_set(pts, spec), spec, "points");
 }
 
 }  // namespace ridges

@@ -7,15 +7,11 @@
 
 #include "ridges/error.hpp"
 #include "vdb_field.hpp"
+#include "vdb_files.hpp"
 
 namespace ridges {
 
 namespace {
-
-void initialize_openvdb() {
-  static std::once_flag once;
-  std::call_once(once, [] { openvdb::initialize(); });
-}
 
 std::string class_name(openvdb::GridClass c) {
   switch (c) {

@@ -12,6 +12,7 @@
 #include <mutex>
 
 #include "ridges/error.hpp"
+#include "vdb_files.hpp"
 
 namespace ridges {
 
@@ -220,8 +221,7 @@ VolumeData read_raw(const std::string& path, const RawSpec& spec) {
 
 void write_volume_vdb(const VolumeData& volume, const std::string& path,
                       const std::string& grid_name, bool level_set) {
-  static std::once_flag once;
-  std::call_once(once, [] { openvdb::initialize(); });
+  initialize_openvdb();
   const DenseGrid& g = volume.grid;
   const double background =
       level_set ? 3.0 * std::min({g.spacing.x, g.spacing.y, g.spacing.z}) : 0.0;
@@ -245,13 +245,7 @@ void write_volume_vdb(const VolumeData& volume, const std::string& path,
         // Every voxel is stored: the field must not change where the data equals the background.
         acc.setValue(openvdb::Coord(i, j, k), static_cast<float>(value));
       }
-  try {
-    openvdb::io::File file(path);
-    file.write({grid});
-    file.close();
-  } catch (const openvdb::Exception& e) {
-    throw Error(path + ": cannot write VDB (" + e.what() + ")");
-  }
+  write_vdb_grid(grid, path);
 }
 
 }  // namespace ridges
