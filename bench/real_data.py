@@ -4,7 +4,7 @@ the retained cell fraction, seeds, ridges, umbilics, per-stage seconds, wall tim
 
 Usage (after the build): python3 bench/real_data.py [NAME ...]   (default: all; needs ../shared/data)
 """
-import json, os, subprocess, sys, tempfile, time
+import os, subprocess, sys, tempfile, time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DATA = os.path.join(ROOT, "..", "shared", "data")
@@ -19,6 +19,16 @@ CASES = {
     "fandisk": ["meshes/fandisk.off"],
     "kitten": ["points/kitten.xyz"],
 }
+
+
+SUMMARY = """
+import json, sys
+d = json.load(open(sys.argv[1]))
+s = d["stats"]; st = s["stages"]
+print(f"{100 * s['cells']['retained_fraction']:7.2f}% {sum(s['seeds'].values()):8d} "
+      f"{len(d['ridges']):7d} {len(d['umbilics']):8d} {st['cells']:6.1f} {st['seeds']:7.1f} "
+      f"{st['umbilics']:6.1f} {st['tracing']:7.1f}")
+"""
 
 
 def main():
@@ -42,16 +52,11 @@ def main():
             if os.waitstatus_to_exitcode(status) != 0:
                 print(f"{name:12s} failed: {stderr.strip()}")
                 continue
-            with open(out) as f:
-                s = json.load(f)["stats"]
-            with open(out) as f:
-                d = json.load(f)
-            st = s["stages"]
-            seeds = sum(s["seeds"].values())
-            print(f"{name:12s} {100 * s['cells']['retained_fraction']:7.2f}% {seeds:8d} "
-                  f"{len(d['ridges']):7d} {len(d['umbilics']):8d} {st['cells']:6.1f} {st['seeds']:7.1f} "
-                  f"{st['umbilics']:6.1f} {st['tracing']:7.1f} {wall:7.1f} "
-                  f"{peak / 1024:8.0f}")
+            # Summarised in a child process: a large result loaded here would inflate the peak
+            # memory that later children inherit at fork.
+            summary = subprocess.run([sys.executable, "-c", SUMMARY, out], capture_output=True,
+                                     text=True, check=True).stdout.rstrip()
+            print(f"{name:12s} {summary} {wall:7.1f} {peak / 1024:8.0f}", flush=True)
     return 0
 
 
