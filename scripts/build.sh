@@ -5,7 +5,8 @@ cd "$(dirname "$0")/.."
 kind="${1:-release}"
 case "$kind" in
   release) dir=build; flags=(-DCMAKE_BUILD_TYPE=Release) ;;
-  sanitize) dir=build-sanitize; flags=(-DCMAKE_BUILD_TYPE=Debug -DRIDGES_SANITIZE=ON -DRIDGES_BUILD_BENCH=OFF) ;;
+  # -O1 keeps the sanitized tests within minutes; assertions and sanitizers stay on.
+  sanitize) dir=build-sanitize; flags=(-DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g" -DRIDGES_SANITIZE=ON -DRIDGES_BUILD_BENCH=OFF) ;;
   *) echo "usage: scripts/build.sh [release|sanitize]" >&2; exit 2 ;;
 esac
 cmake -S . -B "$dir" -G Ninja "${flags[@]}" >/dev/null
