@@ -32,19 +32,6 @@ Frame random_frame(std::mt19937_64& rng) {
   return {test::random_rotation(rng)};
 }
 
-// f(R^T x) as text: the body coordinate u_i = sum_j R_ji x_j.
-std::string rotated_ellipsoid(const Ellipsoid& e, const Frame& f) {
-  std::string text;
-  const double axes[3] = {e.a, e.b, e.c};
-  for (int i = 0; i < 3; ++i) {
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "+((%.17g*x%+.17g*y%+.17g*z)/%.17g)^2", f.r[0][i], f.r[1][i],
-                  f.r[2][i], axes[i]);
-    text += buf;
-  }
-  return text + "-1";
-}
-
 // Perimeter of the ellipse with semi-axes p, q (periodic trapezoid rule: spectrally accurate).
 double ellipse_perimeter(double p, double q) {
   const int n = 4096;
@@ -97,7 +84,7 @@ void expect_points_meet_tolerance(const Surface& s, const ExtractionResult& r, d
 void check_ellipsoid(const Frame& frame) {
   const Ellipsoid e{3, 2, 1};
   const double a = e.a, b = e.b, c = e.c;
-  const Surface s = test::polynomial_surface(rotated_ellipsoid(e, frame),
+  const Surface s = test::polynomial_surface(test::rotated_ellipsoid_text(e, frame),
                                              Box{{-3.3, -3.3, -3.3}, {3.3, 3.3, 3.3}});
   const ExtractionResult r = extract_ridges(s);
 

@@ -150,16 +150,7 @@ TEST(MongeJet, RotatedEllipsoidHasTheSameInvariantsAtCorrespondingPoints) {
   std::mt19937_64 rng(14);
   for (int trial = 0; trial < 3; ++trial) {
     const test::Rotation R = test::random_rotation(rng);
-    // f(R^T x): the body coordinate u_i = sum_j R_ji x_j.
-    std::string text;
-    const double axes[3] = {kEllipsoid.a, kEllipsoid.b, kEllipsoid.c};
-    for (int i = 0; i < 3; ++i) {
-      char buf[256];
-      std::snprintf(buf, sizeof buf, "+((%.17g*x%+.17g*y%+.17g*z)/%.17g)^2", R.r[0][i], R.r[1][i],
-                    R.r[2][i], axes[i]);
-      text += buf;
-    }
-    text += "-1";
+    const std::string text = test::rotated_ellipsoid_text(kEllipsoid, R);
     const Surface rotated =
         test::polynomial_surface(text, Box{{-3.2, -3.2, -3.2}, {3.2, 3.2, 3.2}});
     const Surface body = ellipsoid_surface();

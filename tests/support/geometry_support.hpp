@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <random>
 #include <string>
@@ -77,6 +78,19 @@ struct Ellipsoid {
     return (a * a + b * b + c * c - dot(p, p)) / (2 * a * a * b * b * c * c * std::pow(h2, 1.5));
   }
 };
+
+// The ellipsoid turned by R, as polynomial text f(R^T x): body coordinate u_i = sum_j R_ji x_j.
+inline std::string rotated_ellipsoid_text(const Ellipsoid& e, const Rotation& R) {
+  std::string text;
+  const double axes[3] = {e.a, e.b, e.c};
+  for (int i = 0; i < 3; ++i) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "+((%.17g*x%+.17g*y%+.17g*z)/%.17g)^2", R.r[0][i], R.r[1][i],
+                  R.r[2][i], axes[i]);
+    text += buf;
+  }
+  return text + "-1";
+}
 
 // Principal direction `which` (1 or 2) of the level set through x, oriented along `along`.
 inline Vec3 principal_direction(const Surface& s, Vec3 x, int which, Vec3 along) {
