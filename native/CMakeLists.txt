@@ -34,7 +34,8 @@ add_library(ridges_io STATIC
   src/sources/io/mesh_source.cpp
   src/sources/io/volume_files.cpp
   src/sources/io/convert.cpp
-  src/sources/io/vdb_files.cpp)
+  src/sources/io/vdb_files.cpp
+  src/sources/io/surface_mesh.cpp)
 target_include_directories(ridges_io PUBLIC include)
 target_include_directories(ridges_io SYSTEM PRIVATE ${TEEM_INCLUDE_DIR} ${NIFTI_INCLUDE_DIR}
   ${NIFTI_INCLUDE_DIR}/nifti)

@@ -1,5 +1,6 @@
 #include "extract_command.hpp"
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -7,6 +8,7 @@
 #include "ridges/extract/extract_ridges.hpp"
 #include "ridges/extract/world_transform.hpp"
 #include "ridges/io/result_files.hpp"
+#include "ridges/sources/surface_mesh.hpp"
 #include "source_options.hpp"
 
 namespace ridges::cli {
@@ -17,7 +19,7 @@ struct ExtractCommandOptions {
   SourceOptions source;
   ExtractionOptions extraction;
   std::string curvatures = "both";
-  std::string json_path, vtk_path, obj_path;
+  std::string json_path, vtk_path, obj_path, surface_mesh_path;
   CLI::Option* flat_option = nullptr;
 };
 
@@ -25,7 +27,7 @@ void run_extract(ExtractCommandOptions& o) {
   // Every output path is checked before the work starts.
   if (o.json_path.empty() && o.vtk_path.empty() && o.obj_path.empty())
     throw Error("no output: give -o FILE.json, --vtk FILE or --obj FILE");
-  for (const std::string* p : {&o.json_path, &o.vtk_path, &o.obj_path})
+  for (const std::string* p : {&o.json_path, &o.vtk_path, &o.obj_path, &o.surface_mesh_path})
     if (!p->empty() && *p != "-") check_writable(*p);
   o.extraction.max_ridges = o.curvatures != "min";
   o.extraction.min_ridges = o.curvatures != "max";
@@ -62,6 +64,15 @@ void run_extract(ExtractCommandOptions& o) {
   }
   if (!o.vtk_path.empty()) write_text_file(o.vtk_path, result_to_vtk(result));
   if (!o.obj_path.empty()) write_text_file(o.obj_path, result_to_obj(result));
+  if (!o.surface_mesh_path.empty()) {
+    // Sampled at the knot spacing (a polynomial's single patch: diagonal / 128).
+    const BSplineField& f = *source.surface.field;
+    double spacing = f.domain().diagonal() / 128;
+    for (int a = 0; a < 3; ++a)
+      spacing = std::min(spacing, (f.knots(a).hi() - f.knots(a).lo()) / f.knots(a).num_cells());
+    write_ply(isosurface_mesh(source.surface, spacing), source.world_from_field,
+              o.surface_mesh_path);
+  }
   std::size_t points = 0;
   for (const Ridge& r : result.ridges) points += r.points.size();
   std::cerr << "ridges: " << result.ridges.size() << " ridges (" << points << " points), "
@@ -78,6 +89,8 @@ void add_extract_command(CLI::App& app) {
   cmd->add_option("-o,--output", o->json_path, "Result JSON file ('-' for stdout)");
   cmd->add_option("--vtk", o->vtk_path, "Also write legacy VTK polydata (ParaView)");
   cmd->add_option("--obj", o->obj_path, "Also write OBJ polylines");
+  cmd->add_option("--surface-mesh", o->surface_mesh_path,
+                  "Also write the isosurface the ridges lie on as a PLY triangle mesh");
   cmd->add_option("--curvatures", o->curvatures, "Which ridges: max, min or both")
       ->check(CLI::IsMember({"max", "min", "both"}))
       ->capture_default_str();

@@ -180,6 +180,19 @@ class ExtractTest(unittest.TestCase):
         self.assertEqual(sum(1 for l in obj if l.startswith("v ")), points)
         self.assertEqual(sum(1 for l in obj if l.startswith("l ")), 6)
 
+    def test_surface_mesh_is_the_closed_isosurface(self):
+        r = run("extract", *ELLIPSOID, "-o", self.path("r.json"), "--surface-mesh", self.path("s.ply"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(self.path("s.ply")) as f:
+            lines = f.read().splitlines()
+        end = lines.index("end_header")
+        nv = int(next(l for l in lines if l.startswith("element vertex")).split()[-1])
+        nf = int(next(l for l in lines if l.startswith("element face")).split()[-1])
+        for line in lines[end + 1:end + 1 + nv]:
+            x, y, z = map(float, line.split())
+            self.assertLess(abs(x * x / 9 + y * y / 4 + z * z - 1), 1e-6)
+        self.assertEqual(nv - 3 * nf // 2 + nf, 2)  # Euler characteristic of a sphere
+
     def test_curvature_choice(self):
         r = run("extract", *ELLIPSOID, "--curvatures", "max", "-o", self.path("r.json"))
         self.assertEqual(r.returncode, 0, r.stderr)
