@@ -23,8 +23,7 @@ void split_rotation_scale(const double A[3][3], double R[3][3], Vec3& scale) {
                      R[0][1] * (R[1][0] * R[2][2] - R[1][2] * R[2][0]) +
                      R[0][2] * (R[1][0] * R[2][1] - R[1][1] * R[2][0]);
   if (det < 0) {
-    // A mirrored grid: flip the last axis into the scale... scales must stay positive, so
-    // represent the mirror as a rotation-reflection is not possible; refuse clearly.
+    // A mirrored grid would need a negative scale, which the field's knot spacing cannot hold.
     throw Error("the volume's transform mirrors space (negative determinant); not supported");
   }
 }

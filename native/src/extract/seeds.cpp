@@ -1,4 +1,5 @@
 #include "ridges/extract/seeds.hpp"
+#include "ridges/extract/angles.hpp"
 
 #include <tbb/parallel_for.h>
 
@@ -24,13 +25,6 @@ struct Sample {
   bool valid = false;
   bool umbilic_like = false;
 };
-
-double wrap(double d, double period) {
-  d = std::fmod(d, period);
-  if (d > period / 2) d -= period;
-  if (d <= -period / 2) d += period;
-  return d;
-}
 
 // Root of g on [0, 1] with g(0) = g0, g(1) = g1 of opposite signs (Illinois regula falsi).
 template <typename G>
@@ -328,7 +322,7 @@ class UnitSampler {
       for (std::size_t q = 0; q < L; ++q) {
         const Vec3 ga = curvature_gradient(samples_[loop[q]].m, curvature);
         const Vec3 gb = curvature_gradient(samples_[loop[(q + 1) % L]].m, curvature);
-        const double d = wrap(
+        const double d = wrap_angle(
             std::atan2(dot(gb, e2), dot(gb, e1)) - std::atan2(dot(ga, e2), dot(ga, e1)), 2 * M_PI);
         ambiguous |= std::abs(d) > 0.8 * M_PI;
         turning += d;
@@ -350,8 +344,8 @@ class UnitSampler {
       bool ambiguous = false;
       for (std::size_t q = 0; q < L; ++q) {
         const Vec3 ta = samples_[loop[q]].m.t1, tb = samples_[loop[(q + 1) % L]].m.t1;
-        const double d =
-            wrap(std::atan2(dot(tb, e2), dot(tb, e1)) - std::atan2(dot(ta, e2), dot(ta, e1)), M_PI);
+        const double d = wrap_angle(
+            std::atan2(dot(tb, e2), dot(tb, e1)) - std::atan2(dot(ta, e2), dot(ta, e1)), M_PI);
         ambiguous |= std::abs(d) > 0.4 * M_PI;
         turning += d;
       }

@@ -1,4 +1,5 @@
 #include "ridges/extract/umbilics.hpp"
+#include "ridges/extract/angles.hpp"
 
 #include <cmath>
 
@@ -7,17 +8,7 @@
 
 namespace ridges {
 
-namespace {
-
-// Angle difference wrapped into (-period/2, period/2].
-double wrap(double d, double period) {
-  d = std::fmod(d, period);
-  if (d > period / 2) d -= period;
-  if (d <= -period / 2) d += period;
-  return d;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::optional<Vec3> locate_umbilic(const Surface& s, Vec3 start, double max_travel,
                                    double tolerance) {
@@ -124,9 +115,9 @@ Umbilic classify_umbilic(const Surface& s, Vec3 position, double radius) {
 
   // Walk a loop around the umbilic; psi = angle of t1 in (e1, e2), a line field (mod pi).
   const int samples = 48;
-  double turning = 0, prev_psi = 0, first_psi = 0;
+  double turning = 0, prev_psi = 0;
   int radial_changes = 0;
-  double prev_radial = 0, first_radial = 0;
+  double prev_radial = 0;
   for (int i = 0; i <= samples; ++i) {
     const double theta = 2 * M_PI * (i % samples) / samples;
     const Vec3 start = position + radius * (std::cos(theta) * e1 + std::sin(theta) * e2);
@@ -137,17 +128,15 @@ Umbilic classify_umbilic(const Surface& s, Vec3 position, double radius) {
     // sin(2 psi - 2 theta) vanishes where t1 or t2 points radially.
     const double radial = std::sin(2 * psi - 2 * theta);
     if (i == 0) {
-      first_psi = prev_psi = psi;
-      first_radial = prev_radial = radial;
+      prev_psi = psi;
+      prev_radial = radial;
       continue;
     }
-    turning += wrap(psi - prev_psi, M_PI);
+    turning += wrap_angle(psi - prev_psi, M_PI);
     if ((radial < 0) != (prev_radial < 0)) ++radial_changes;
     prev_psi = psi;
     prev_radial = radial;
   }
-  (void)first_psi;
-  (void)first_radial;
   const double index = turning / (2 * M_PI);
   const std::array<double, 4>& b = m0.b;
   const double delta = 4 * (b[0] * b[2] - b[1] * b[1]) * (b[1] * b[3] - b[2] * b[2]) -

@@ -152,9 +152,12 @@ VolumeData read_raw(const std::string& path, const RawSpec& spec) {
   static const std::pair<const char*, int> types[] = {{"int8", 1},    {"uint8", 1},  {"int16", 2},
                                                       {"uint16", 2},  {"int32", 4},  {"uint32", 4},
                                                       {"float32", 4}, {"float64", 8}};
-  int bytes = 0;
-  for (const auto& [name, size] : types)
-    if (spec.type == name) bytes = size;
+  int bytes = 0, kind = -1;  // kind: index into types, resolved once for the whole volume
+  for (int i = 0; i < 8; ++i)
+    if (spec.type == types[i].first) {
+      bytes = types[i].second;
+      kind = i;
+    }
   if (!bytes)
     throw Error(
         "raw volume: --raw-type must be one of int8 uint8 int16 uint16 int32 uint32 "
@@ -179,42 +182,42 @@ VolumeData read_raw(const std::string& path, const RawSpec& spec) {
   v.grid.origin = spec.origin;
   v.grid.values.resize(count);
   const bool swap = spec.big_endian;  // this machine is little-endian
-  for (std::size_t i = 0; i < count; ++i) {
-    unsigned char b[8];
-    std::memcpy(b, &raw[i * bytes], bytes);
-    if (swap) std::reverse(b, b + bytes);
-    double x = 0;
-    const std::string& t = spec.type;
-    if (t == "int8")
-      x = *reinterpret_cast<std::int8_t*>(b);
-    else if (t == "uint8")
-      x = b[0];
-    else if (t == "int16") {
-      std::int16_t y;
-      std::memcpy(&y, b, 2);
-      x = y;
-    } else if (t == "uint16") {
-      std::uint16_t y;
-      std::memcpy(&y, b, 2);
-      x = y;
-    } else if (t == "int32") {
-      std::int32_t y;
-      std::memcpy(&y, b, 4);
-      x = y;
-    } else if (t == "uint32") {
-      std::uint32_t y;
-      std::memcpy(&y, b, 4);
-      x = y;
-    } else if (t == "float32") {
-      float y;
-      std::memcpy(&y, b, 4);
-      x = y;
-    } else {
-      double y;
-      std::memcpy(&y, b, 8);
-      x = y;
+  auto decode = [&](auto sample) {
+    using T = decltype(sample);
+    for (std::size_t i = 0; i < count; ++i) {
+      unsigned char b[sizeof(T)];
+      std::memcpy(b, &raw[i * sizeof(T)], sizeof(T));
+      if (swap) std::reverse(b, b + sizeof(T));
+      T y;
+      std::memcpy(&y, b, sizeof(T));
+      v.grid.values[i] = static_cast<double>(y);
     }
-    v.grid.values[i] = x;
+  };
+  switch (kind) {
+    case 0:
+      decode(std::int8_t{});
+      break;
+    case 1:
+      decode(std::uint8_t{});
+      break;
+    case 2:
+      decode(std::int16_t{});
+      break;
+    case 3:
+      decode(std::uint16_t{});
+      break;
+    case 4:
+      decode(std::int32_t{});
+      break;
+    case 5:
+      decode(std::uint32_t{});
+      break;
+    case 6:
+      decode(float{});
+      break;
+    default:
+      decode(double{});
+      break;
   }
   return v;
 }
