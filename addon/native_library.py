@@ -4,7 +4,7 @@ import ctypes
 import os
 
 LIBRARY_NAME = "libridges.so"
-ABI_VERSION = 1
+ABI_VERSION = 2
 
 
 class LibraryError(RuntimeError):

@@ -35,7 +35,8 @@ add_library(ridges_io STATIC
   src/sources/io/volume_files.cpp
   src/sources/io/convert.cpp
   src/sources/io/vdb_files.cpp
-  src/sources/io/surface_mesh.cpp)
+  src/sources/io/surface_mesh.cpp
+  src/run/extraction_run.cpp)
 target_include_directories(ridges_io PUBLIC include)
 target_include_directories(ridges_io SYSTEM PRIVATE ${TEEM_INCLUDE_DIR} ${NIFTI_INCLUDE_DIR}
   ${NIFTI_INCLUDE_DIR}/nifti)
@@ -46,7 +47,7 @@ target_link_libraries(ridges_io PUBLIC ridges_core
 # statics must be shared with libopenvdb. The shared library still exports only the C ABI.
 
 
-add_library(ridges SHARED capi/ridges_c.cpp)
+add_library(ridges SHARED capi/ridges_c.cpp capi/job.cpp)
 target_link_libraries(ridges PRIVATE ridges_io ridges_core ridges_warnings)
 target_compile_definitions(ridges PRIVATE RIDGES_VERSION_STRING="${PROJECT_VERSION}")
 set_target_properties(ridges PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON

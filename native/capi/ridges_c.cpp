@@ -4,7 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "job.hpp"
 #include "ridges/error.hpp"
+#include "ridges/extract/ridge_types.hpp"
 #include "ridges/monge_jet.hpp"
 #include "ridges/ridges.h"
 #include "ridges/sources/load_source.hpp"
@@ -39,6 +41,89 @@ std::optional<ridges::Interior> to_interior(int interior) {
     default:
       throw ridges::Error("interior must be 0 (default), 1 (below) or 2 (above)");
   }
+}
+
+ridges::SourceSpec spec_from(const ridges_params& p) {
+  ridges::SourceSpec spec;
+  if (p.has_iso) spec.iso = p.iso;
+  spec.interior = to_interior(p.interior);
+  spec.resolution = p.resolution;
+  spec.degree = p.degree;
+  return spec;
+}
+
+// struct_size guards against callers whose struct layout is not this header's.
+ridges_params checked_params(const ridges_params* given) {
+  ridges_params p;
+  ridges_params_init(&p);
+  if (!given) return p;
+  if (given->struct_size != sizeof(ridges_params))
+    throw ridges::Error("ridges_params.struct_size is wrong: call ridges_params_init first");
+  p = *given;
+  if (p.curvatures < 1 || p.curvatures > 3)
+    throw ridges::Error("curvatures must be RIDGES_MAX_RIDGES, RIDGES_MIN_RIDGES or both");
+  if (p.resolution < 8 || p.resolution > 4096) throw ridges::Error("resolution must be 8..4096");
+  if (p.degree < 2 || p.degree > 7) throw ridges::Error("degree must be 2..7");
+  return p;
+}
+
+ridges::RunRequest request_from(const ridges_params& p, ridges::SourceSpec spec) {
+  ridges::RunRequest r;
+  r.spec = std::move(spec);
+  ridges::ExtractionOptions& e = r.options;
+  e.max_ridges = (p.curvatures & RIDGES_MAX_RIDGES) != 0;
+  e.min_ridges = (p.curvatures & RIDGES_MIN_RIDGES) != 0;
+  e.tolerance = p.tolerance;
+  e.max_step = p.max_step;
+  e.max_turn = p.max_turn;
+  e.seed_spacing = p.seed_spacing;
+  e.min_length = p.min_length;
+  e.min_strength = p.min_strength;
+  e.threads = p.threads;
+  if (p.flat_curvature >= 0) r.flat_curvature = p.flat_curvature;
+  r.surface_mesh = p.surface_mesh != 0;
+  return r;
+}
+
+int start(ridges::RunRequest request, ridges_job** job);
+
+const ridges::RunResult& finished(const ridges_job* job);
+
+}  // namespace
+
+struct ridges_job {
+  explicit ridges_job(ridges::RunRequest r) : job(std::move(r)) {}
+  ridges::capi::Job job;
+};
+
+namespace {
+
+int start(ridges::RunRequest request, ridges_job** job) {
+  return guarded([&] { *job = new ridges_job(std::move(request)); });
+}
+
+const ridges::RunResult& finished(const ridges_job* job) {
+  if (!job) throw ridges::Error("null job");
+  switch (job->job.state()) {
+    case ridges::capi::JobState::Running:
+      throw ridges::Error("the job is still running");
+    case ridges::capi::JobState::Done:
+      return *job->job.result();
+    default:
+      throw ridges::Error("the job has no result: " + job->job.error());
+  }
+}
+
+// The ABI's enums are the C++ enums' values.
+static_assert(RIDGES_HYPERBOLIC == static_cast<int>(ridges::PointClass::Hyperbolic));
+static_assert(RIDGES_END_LIMIT == static_cast<int>(ridges::EndReason::Limit));
+static_assert(RIDGES_END_JUNCTION == static_cast<int>(ridges::EndReason::Junction));
+static_assert(RIDGES_DEGENERATE_UMBILIC == static_cast<int>(ridges::UmbilicKind::Degenerate));
+static_assert(RIDGES_MONSTAR == static_cast<int>(ridges::UmbilicKind::Monstar));
+
+template <typename T, typename V>
+void put(T* out, std::size_t i, V value) {
+  if (out) out[i] = static_cast<T>(value);
 }
 
 }  // namespace
@@ -84,6 +169,207 @@ int ridges_probe_polynomial(const char* polynomial, const double box[6], double 
     }
     std::copy(values.begin(), values.end(), out);
   });
+}
+
+void ridges_params_init(ridges_params* p) {
+  if (!p) return;
+  *p = ridges_params{};
+  p->struct_size = sizeof(ridges_params);
+  p->curvatures = RIDGES_MAX_RIDGES | RIDGES_MIN_RIDGES;
+  const ridges::ExtractionOptions e;
+  const ridges::SourceSpec s;
+  p->has_iso = 0;
+  p->iso = 0;
+  p->interior = RIDGES_INTERIOR_DEFAULT;
+  p->resolution = s.resolution;
+  p->degree = s.degree;
+  p->tolerance = e.tolerance;
+  p->max_step = e.max_step;
+  p->max_turn = e.max_turn;
+  p->seed_spacing = e.seed_spacing;
+  p->min_length = e.min_length;
+  p->min_strength = e.min_strength;
+  p->flat_curvature = -1;
+  p->threads = e.threads;
+  p->surface_mesh = 0;
+}
+
+int ridges_job_start_mesh(const float* xyz, size_t vertex_count, const int* triangles,
+                          size_t triangle_count, const double* m, const ridges_params* params,
+                          ridges_job** job) {
+  if (job) *job = nullptr;
+  ridges::RunRequest request;
+  const int status = guarded([&] {
+    if (!job || (vertex_count > 0 && !xyz) || (triangle_count > 0 && !triangles))
+      throw ridges::Error("null argument");
+    const ridges_params p = checked_params(params);
+    request = request_from(p, spec_from(p));
+    ridges::TriangleMesh mesh;
+    mesh.xyz.resize(3 * vertex_count);
+    for (size_t v = 0; v < vertex_count; ++v) {
+      const double x = xyz[3 * v], y = xyz[3 * v + 1], z = xyz[3 * v + 2];
+      for (int r = 0; r < 3; ++r)
+        mesh.xyz[3 * v + r] = m ? static_cast<float>(m[4 * r] * x + m[4 * r + 1] * y +
+                                                     m[4 * r + 2] * z + m[4 * r + 3])
+                                : xyz[3 * v + r];
+    }
+    mesh.faces.assign(triangles, triangles + 3 * triangle_count);
+    request.mesh = std::move(mesh);
+  });
+  return status == RIDGES_OK ? start(std::move(request), job) : status;
+}
+
+int ridges_job_start_file(const char* path, const char* grid, const ridges_params* params,
+                          ridges_job** job) {
+  if (job) *job = nullptr;
+  ridges::RunRequest request;
+  const int status = guarded([&] {
+    if (!job || !path) throw ridges::Error("null argument");
+    if (!*path) throw ridges::Error("empty file path");
+    const ridges_params p = checked_params(params);
+    ridges::SourceSpec spec = spec_from(p);
+    spec.path = path;
+    if (grid) spec.grid = grid;
+    request = request_from(p, std::move(spec));
+  });
+  return status == RIDGES_OK ? start(std::move(request), job) : status;
+}
+
+int ridges_job_start_polynomial(const char* polynomial, const double box[6],
+                                const ridges_params* params, ridges_job** job) {
+  if (job) *job = nullptr;
+  ridges::RunRequest request;
+  const int status = guarded([&] {
+    if (!job || !polynomial || !box) throw ridges::Error("null argument");
+    const ridges_params p = checked_params(params);
+    ridges::SourceSpec spec = spec_from(p);
+    spec.polynomial = polynomial;
+    spec.box = ridges::Box{{box[0], box[2], box[4]}, {box[1], box[3], box[5]}};
+    request = request_from(p, std::move(spec));
+  });
+  return status == RIDGES_OK ? start(std::move(request), job) : status;
+}
+
+int ridges_job_poll(const ridges_job* job, double* progress, char* stage, size_t stage_size) {
+  if (!job) return -1;
+  double fraction = 0;
+  std::string name;
+  job->job.progress(fraction, name);
+  const int state = static_cast<int>(job->job.state());
+  if (progress) *progress = state == RIDGES_JOB_DONE ? 1.0 : fraction;
+  if (stage && stage_size > 0) {
+    const size_t n = std::min(name.size(), stage_size - 1);
+    std::copy(name.begin(), name.begin() + static_cast<std::ptrdiff_t>(n), stage);
+    stage[n] = '\0';
+  }
+  return state;
+}
+
+void ridges_job_cancel(ridges_job* job) {
+  if (job) job->job.cancel();
+}
+
+int ridges_job_wait(ridges_job* job) {
+  if (!job) return -1;
+  return static_cast<int>(job->job.wait());
+}
+
+const char* ridges_job_error(const ridges_job* job) {
+  if (!job) return "null job";
+  if (job->job.state() == ridges::capi::JobState::Running) return "";
+  return job->job.error().c_str();
+}
+
+int ridges_job_counts(const ridges_job* job, ridges_counts* counts) {
+  return guarded([&] {
+    if (!counts) throw ridges::Error("null argument");
+    const ridges::RunResult& run = finished(job);
+    ridges_counts c{};
+    c.ridges = run.result.ridges.size();
+    for (const ridges::Ridge& r : run.result.ridges) c.points += r.points.size();
+    c.umbilics = run.result.umbilics.size();
+    if (run.surface) {
+      c.surface_vertices = run.surface->vertices.size();
+      c.surface_triangles = run.surface->triangles.size();
+    }
+    c.notices = run.notices.size();
+    *counts = c;
+  });
+}
+
+int ridges_job_domain(const ridges_job* job, double box[6]) {
+  return guarded([&] {
+    if (!box) throw ridges::Error("null argument");
+    const ridges::Json& d = finished(job).source.at("domain");
+    for (int i = 0; i < 6; ++i) box[i] = d.at(static_cast<std::size_t>(i)).get<double>();
+  });
+}
+
+int ridges_job_fetch(const ridges_job* job, const ridges_buffers* b) {
+  return guarded([&] {
+    if (!b) throw ridges::Error("null argument");
+    const ridges::RunResult& run = finished(job);
+    std::size_t p = 0;
+    for (std::size_t r = 0; r < run.result.ridges.size(); ++r) {
+      const ridges::Ridge& ridge = run.result.ridges[r];
+      put(b->offsets, r, p);
+      put(b->curvature, r, ridge.curvature == ridges::Curvature::Max ? 0 : 1);
+      put(b->closed, r, ridge.closed ? 1 : 0);
+      put(b->ends, 2 * r, ridge.ends[0]);
+      put(b->ends, 2 * r + 1, ridge.ends[1]);
+      put(b->length, r, ridge.length);
+      put(b->strength, r, ridge.strength);
+      put(b->sharpness, r, ridge.sharpness);
+      for (std::size_t i = 0; i < ridge.points.size(); ++i, ++p) {
+        put(b->points, 3 * p, ridge.points[i].x);
+        put(b->points, 3 * p + 1, ridge.points[i].y);
+        put(b->points, 3 * p + 2, ridge.points[i].z);
+        put(b->point_class, p, ridge.point_class[i]);
+        put(b->k1, p, ridge.k1[i]);
+        put(b->k2, p, ridge.k2[i]);
+        put(b->residual, p, ridge.residual[i]);
+      }
+    }
+    put(b->offsets, run.result.ridges.size(), p);
+    for (std::size_t u = 0; u < run.result.umbilics.size(); ++u) {
+      const ridges::Umbilic& um = run.result.umbilics[u];
+      put(b->umbilic_position, 3 * u, um.position.x);
+      put(b->umbilic_position, 3 * u + 1, um.position.y);
+      put(b->umbilic_position, 3 * u + 2, um.position.z);
+      put(b->umbilic_index, u, um.index);
+      put(b->umbilic_kind, u, um.kind);
+      put(b->umbilic_ridges, u, um.ridges);
+      put(b->umbilic_k, u, um.k);
+    }
+    if (run.surface) {
+      for (std::size_t v = 0; v < run.surface->vertices.size(); ++v) {
+        put(b->surface_vertices, 3 * v, run.surface->vertices[v].x);
+        put(b->surface_vertices, 3 * v + 1, run.surface->vertices[v].y);
+        put(b->surface_vertices, 3 * v + 2, run.surface->vertices[v].z);
+      }
+      for (std::size_t t = 0; t < run.surface->triangles.size(); ++t)
+        for (int k = 0; k < 3; ++k)
+          put(b->surface_triangles, 3 * t + k, run.surface->triangles[t][k]);
+    }
+  });
+}
+
+const char* ridges_job_notice(const ridges_job* job, size_t i) {
+  if (!job || job->job.state() != ridges::capi::JobState::Done) return nullptr;
+  const std::vector<std::string>& notices = job->job.result()->notices;
+  return i < notices.size() ? notices[i].c_str() : nullptr;
+}
+
+int ridges_job_write_json(const ridges_job* job, const char* path) {
+  return guarded([&] {
+    if (!path) throw ridges::Error("null argument");
+    const ridges::RunResult& run = finished(job);
+    ridges::write_text_file(path, ridges::run_result_json(run).dump(1) + "\n");
+  });
+}
+
+void ridges_job_free(ridges_job* job) {
+  delete job;  // ~Job cancels and joins; it does not throw
 }
 
 }  // extern "C"

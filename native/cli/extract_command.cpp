@@ -5,10 +5,8 @@
 #include <memory>
 
 #include "ridges/error.hpp"
-#include "ridges/extract/extract_ridges.hpp"
-#include "ridges/extract/world_transform.hpp"
 #include "ridges/io/result_files.hpp"
-#include "ridges/sources/surface_mesh.hpp"
+#include "ridges/run/extraction_run.hpp"
 #include "source_options.hpp"
 
 namespace ridges::cli {
@@ -29,34 +27,17 @@ void run_extract(ExtractCommandOptions& o) {
     throw Error("no output: give -o FILE.json, --vtk FILE or --obj FILE");
   for (const std::string* p : {&o.json_path, &o.vtk_path, &o.obj_path, &o.surface_mesh_path})
     if (!p->empty() && *p != "-") check_writable(*p);
-  o.extraction.max_ridges = o.curvatures != "min";
-  o.extraction.min_ridges = o.curvatures != "max";
-  const SourceSpec spec = o.source.spec();
-  const LoadedSource source = load_source(spec);
-  for (const std::string& n : source.notices) std::cerr << "ridges: note: " << n << '\n';
-  if (o.flat_option->count() == 0) o.extraction.flat_curvature = source.flat_curvature;
-  ExtractionResult result = extract_ridges(source.surface, o.extraction);
-  to_world(result, source.world_from_field);
-
-  Json src{{"kind", source.kind},
-           {"iso", source.surface.iso},
-           {"interior", source.surface.interior == Interior::Above ? "above" : "below"}};
-  if (!spec.path.empty()) src["path"] = spec.path;
-  if (!spec.polynomial.empty()) {
-    src["polynomial"] = spec.polynomial;
-    const Box& b = *spec.box;
-    src["box"] = {b.lo.x, b.hi.x, b.lo.y, b.hi.y, b.lo.z, b.hi.z};
-  }
-  const Box d = source.surface.field->domain();
-  src["domain"] = {d.lo.x, d.hi.x, d.lo.y, d.hi.y, d.lo.z, d.hi.z};
-  const ExtractionOptions& e = o.extraction;
-  Json params{{"curvatures", o.curvatures},     {"tolerance", e.tolerance},
-              {"max_step", e.max_step},         {"max_turn", e.max_turn},
-              {"seed_spacing", e.seed_spacing}, {"min_length", e.min_length},
-              {"min_strength", e.min_strength}, {"flat_curvature", e.flat_curvature},
-              {"threads", result.stats.threads}};
+  RunRequest request;
+  request.spec = o.source.spec();
+  request.options = o.extraction;
+  request.options.max_ridges = o.curvatures != "min";
+  request.options.min_ridges = o.curvatures != "max";
+  if (o.flat_option->count() > 0) request.flat_curvature = o.extraction.flat_curvature;
+  request.surface_mesh = !o.surface_mesh_path.empty();
+  const RunResult run = run_extraction(request);
+  const ExtractionResult& result = run.result;
   if (!o.json_path.empty()) {
-    const std::string text = result_to_json(result, src, params).dump(1) + "\n";
+    const std::string text = run_result_json(run).dump(1) + "\n";
     if (o.json_path == "-")
       std::cout << text;
     else
@@ -64,20 +45,12 @@ void run_extract(ExtractCommandOptions& o) {
   }
   if (!o.vtk_path.empty()) write_text_file(o.vtk_path, result_to_vtk(result));
   if (!o.obj_path.empty()) write_text_file(o.obj_path, result_to_obj(result));
-  if (!o.surface_mesh_path.empty()) {
-    // Sampled at the knot spacing (a polynomial's single patch: diagonal / 128).
-    const BSplineField& f = *source.surface.field;
-    double spacing = f.domain().diagonal() / 128;
-    for (int a = 0; a < 3; ++a)
-      spacing = std::min(spacing, (f.knots(a).hi() - f.knots(a).lo()) / f.knots(a).num_cells());
-    write_ply(isosurface_mesh(source.surface, spacing), source.world_from_field,
-              o.surface_mesh_path);
-  }
+  if (run.surface) write_ply(*run.surface, o.surface_mesh_path);
   std::size_t points = 0;
   for (const Ridge& r : result.ridges) points += r.points.size();
   std::cerr << "ridges: " << result.ridges.size() << " ridges (" << points << " points), "
             << result.umbilics.size() << " umbilics in " << result.stats.seconds << " s\n";
-  for (const std::string& note : result.stats.notes) std::cerr << "ridges: note: " << note << '\n';
+  for (const std::string& note : run.notices) std::cerr << "ridges: note: " << note << '\n';
 }
 
 }  // namespace

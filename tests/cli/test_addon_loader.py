@@ -17,7 +17,7 @@ def load_module():
 class LoaderTest(unittest.TestCase):
     def test_loads_the_built_library(self):
         lib = load_module().load()
-        self.assertEqual(lib.ridges_abi_version(), 1)
+        self.assertEqual(lib.ridges_abi_version(), load_module().ABI_VERSION)
 
     def test_missing_library_is_a_clear_error(self):
         old = os.environ.get("RIDGES_LIBRARY")

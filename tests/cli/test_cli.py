@@ -2,6 +2,7 @@
 import json
 import math
 import os
+import re
 import subprocess
 import tempfile
 import unittest
@@ -233,7 +234,11 @@ class LibraryTest(unittest.TestCase):
         import ctypes
         lib = ctypes.CDLL(LIBRARY)
         lib.ridges_abi_version.restype = ctypes.c_int
-        self.assertEqual(lib.ridges_abi_version(), 1)
+        header = os.path.join(os.path.dirname(__file__), "..", "..", "native", "include",
+                              "ridges", "ridges.h")
+        with open(header) as f:
+            version = int(re.search(r"#define RIDGES_ABI_VERSION (\d+)", f.read()).group(1))
+        self.assertEqual(lib.ridges_abi_version(), version)
 
 
 if __name__ == "__main__":

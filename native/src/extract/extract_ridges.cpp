@@ -6,6 +6,7 @@
 #include <tbb/task_group.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -73,6 +74,10 @@ std::vector<Vec3> merge_points(const std::vector<Vec3>& points, double radius) {
   return out;
 }
 
+// Stage fractions of the whole run, for progress reports: tracing is most of the time.
+constexpr double kSeedsStart = 0.05, kUmbilicsStart = 0.35, kTracingStart = 0.45,
+                 kTracingEnd = 0.98;
+
 struct RaySeed {
   Curvature curvature;
   RidgeJet jet;
@@ -93,6 +98,10 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   stats.threads = threads;
+  auto report = [&](const char* stage, double fraction) {
+    if (options.progress) options.progress(stage, fraction);
+  };
+  report("cells", 0);
 
   const BSplineField& field = *surface.field;
   const double diagonal = field.domain().diagonal();
@@ -107,6 +116,7 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   stats.cells_total = cells.total;
   stats.cells_retained = static_cast<long long>(cells.retained.size());
   timer.stage("cells");
+  report("seeds", kSeedsStart);
 
   // 2. Seeds on a sampling of the surface.
   SeedOptions seed_options;
@@ -123,6 +133,7 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   stats.zero_gradient_points = seeds.zero_gradient;
   stats.degenerate_samples = seeds.umbilic_like;
   timer.stage("seeds");
+  report("umbilics", kUmbilicsStart);
 
   // Non-generic surfaces: umbilic everywhere (spheres), or a ridge everywhere (tori and every
   // surface of revolution). Their seeds are noise; say so and trace nothing from them.
@@ -192,11 +203,24 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   stats.seeds["umbilic-ray"] = static_cast<long long>(rays.size());
   stats.seeds["umbilic"] = static_cast<long long>(result.umbilics.size());
   timer.stage("umbilics");
+  report("tracing", kTracingStart);
 
   // 4. Tracing: max and min ridges are independent, so they run side by side. Within one
   // curvature, seeds are taken in order and one on an already traced ridge is dropped.
   std::vector<Ridge> traced[2];
   long long dropped[2] = {0, 0}, critical[2] = {0, 0}, crossing[2] = {0, 0};
+  // Progress counts seeds taken, over all curvatures traced.
+  std::size_t seeds_total = 0;
+  for (int c = 0; c < 2; ++c)
+    if (trace_curvature[c]) seeds_total += rays.size() + seeds.critical_points.size();
+  if (trace_curvature[0] || trace_curvature[1]) seeds_total += seeds.crossings.size();
+  std::atomic<std::size_t> seeds_taken{0};
+  auto seed_taken = [&] {
+    const std::size_t n = ++seeds_taken;
+    if (n % 64 == 0 && seeds_total > 0)
+      report("tracing", kTracingStart + (kTracingEnd - kTracingStart) *
+                                            std::min(1.0, double(n) / double(seeds_total)));
+  };
   auto trace_curvature_ridges = [&](int c) {
     const Curvature curvature = c == 0 ? Curvature::Max : Curvature::Min;
     TraceSettings ts = base;
@@ -215,6 +239,7 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
       traced[c].push_back(std::move(r));
     };
     for (const RaySeed& ray : rays) {
+      seed_taken();
       if (ray.curvature != curvature) continue;
       if (index.distance(ray.jet.position, drop_radius) < drop_radius) {
         ++dropped[c];
@@ -223,6 +248,7 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
       keep(tracer.trace(ray.jet, ray.direction, &result.umbilics[ray.umbilic]));
     }
     for (const CriticalPointSeed& cp : seeds.critical_points) {
+      seed_taken();
       if (cp.curvature != curvature) continue;
       ++critical[c];
       std::optional<RidgeJet> r = tracer.correct(cp.position, Vec3{1, 0, 0});
@@ -235,6 +261,7 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
     }
     for (const CrossingSeed& cs : seeds.crossings) {
       if (cs.curvature != curvature) continue;
+      seed_taken();
       ++crossing[c];
       check_cancel(options.cancel);
       // Cheap test first: a seed bracket already on a traced ridge.
@@ -279,6 +306,7 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   stats.seeds["crossing"] = crossing[0] + crossing[1];
   stats.seeds_dropped = dropped[0] + dropped[1];
   timer.stage("tracing");
+  report("finish", kTracingEnd);
 
   // 5. Filters, in the user's units.
   for (int c = 0; c < 2; ++c)
@@ -289,6 +317,7 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
     }
   timer.stage("finish");
   stats.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  report("done", 1);
   return result;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 
 namespace ridges {
 
@@ -29,6 +30,9 @@ struct ExtractionOptions {
   int threads = 0;  // 0: all cores
   // Set from another thread to stop early; extract_ridges then throws ridges::Cancelled.
   const std::atomic<bool>* cancel = nullptr;
+  // Called with the stage name and the fraction done (0..1) of the whole extraction, possibly
+  // from several worker threads at once: it must be thread-safe and cheap.
+  std::function<void(const char* stage, double fraction)> progress;
 };
 
 }  // namespace ridges

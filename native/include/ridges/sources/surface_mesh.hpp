@@ -21,8 +21,7 @@ struct SurfaceMesh {
 // ridges::Error when there is no surface.
 SurfaceMesh isosurface_mesh(const Surface& surface, double spacing);
 
-// ASCII PLY in world coordinates.
-void write_ply(const SurfaceMesh& mesh, const Similarity& world_from_field,
-               const std::string& path);
+// ASCII PLY, coordinates as they are.
+void write_ply(const SurfaceMesh& mesh, const std::string& path);
 
 }  // namespace ridges

@@ -67,7 +67,7 @@ SurfaceMesh isosurface_mesh(const Surface& surface, double spacing) {
   return out;
 }
 
-void write_ply(const SurfaceMesh& mesh, const Similarity& w, const std::string& path) {
+void write_ply(const SurfaceMesh& mesh, const std::string& path) {
   std::ofstream out(path);
   if (!out) throw Error(path + ": cannot open for writing");
   out.precision(9);
@@ -75,10 +75,7 @@ void write_ply(const SurfaceMesh& mesh, const Similarity& w, const std::string& 
       << "element vertex " << mesh.vertices.size() << "\nproperty float x\nproperty float y\n"
       << "property float z\nelement face " << mesh.triangles.size()
       << "\nproperty list uchar int vertex_indices\nend_header\n";
-  for (const Vec3& v : mesh.vertices) {
-    const Vec3 p = w.apply(v);
-    out << p.x << ' ' << p.y << ' ' << p.z << '\n';
-  }
+  for (const Vec3& p : mesh.vertices) out << p.x << ' ' << p.y << ' ' << p.z << '\n';
   for (const auto& t : mesh.triangles) out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
   if (!out) throw Error(path + ": write failed");
 }
