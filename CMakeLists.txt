@@ -45,6 +45,24 @@ find_library(TEEM_LIBRARY teem REQUIRED)
 
 add_subdirectory(native)
 
+# The add-on zip, build/ridges-VERSION.zip (built with everything else).
+file(READ ${PROJECT_SOURCE_DIR}/blender_manifest.toml manifest_text)
+string(REGEX MATCH "\nversion = \"([^\"]+)\"" _ "${manifest_text}")
+if(NOT CMAKE_MATCH_1 STREQUAL PROJECT_VERSION)
+  message(FATAL_ERROR "blender_manifest.toml version ${CMAKE_MATCH_1} != project ${PROJECT_VERSION}")
+endif()
+set(RIDGES_ADDON_ZIP ${CMAKE_BINARY_DIR}/ridges-${PROJECT_VERSION}.zip)
+file(GLOB addon_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/addon/*.py)
+add_custom_command(OUTPUT ${RIDGES_ADDON_ZIP}
+  COMMAND ${CMAKE_COMMAND} -DADDON_DIR=${PROJECT_SOURCE_DIR}/addon
+    -DMANIFEST=${PROJECT_SOURCE_DIR}/blender_manifest.toml -DLIBRARY=$<TARGET_FILE:ridges>
+    -DSTAGE=${CMAKE_BINARY_DIR}/addon-stage -DZIP=${RIDGES_ADDON_ZIP}
+    -P ${PROJECT_SOURCE_DIR}/cmake/package_addon.cmake
+  DEPENDS ridges ${addon_sources} ${PROJECT_SOURCE_DIR}/blender_manifest.toml
+    ${PROJECT_SOURCE_DIR}/cmake/package_addon.cmake
+  COMMENT "Packaging the Blender add-on ${RIDGES_ADDON_ZIP}")
+add_custom_target(addon_zip ALL DEPENDS ${RIDGES_ADDON_ZIP})
+
 if(RIDGES_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -3,8 +3,11 @@
 
 This is the add-on package. It must import with relative imports only, so that it loads both as
 the legacy add-on ``ridges`` (Blender 3.4) and as the extension ``bl_ext.<repo>.ridges`` (4.2+).
-The operators, properties and panel arrive with the add-on issue; for now the package registers
-cleanly and can locate the native library.
+
+Layout: native_library (finding libridges.so), bindings (ctypes job API), result (numpy result,
+filters), styles (colours), sources (Blender object -> job), scene_result (curves in the scene),
+properties, operators, ui. Nothing touches the library until an extraction starts, so the
+add-on enables even when the library is missing and then says why it cannot extract.
 """
 
 bl_info = {
@@ -17,15 +20,16 @@ bl_info = {
     "category": "Mesh",
 }
 
-from . import native_library  # noqa: E402
+_modules = ("properties", "operators", "ui")
 
 
 def register():
-    pass
+    import importlib
+    for name in _modules:
+        importlib.import_module("." + name, __package__).register()
 
 
 def unregister():
-    pass
-
-
-__all__ = ["bl_info", "native_library", "register", "unregister"]
+    import importlib
+    for name in reversed(_modules):
+        importlib.import_module("." + name, __package__).unregister()

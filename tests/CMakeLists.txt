@@ -33,3 +33,20 @@ if(RIDGES_SANITIZE)
   list(APPEND cli_env "LD_PRELOAD=${asan_runtime}:${ubsan_runtime}" "ASAN_OPTIONS=detect_leaks=0")
 endif()
 set_tests_properties(cli PROPERTIES ENVIRONMENT "${cli_env}")
+
+# The add-on in headless Blender (Debian's blender, installed by scripts/setup.sh): the zip is
+# installed into a temporary user folder and tested there. Not in the sanitizer configuration:
+# Blender would need the sanitizer runtimes preloaded.
+if(NOT RIDGES_SANITIZE)
+  find_program(BLENDER_EXECUTABLE blender)
+  if(BLENDER_EXECUTABLE)
+    add_test(NAME blender_addon
+      COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender_tests.py
+        ${BLENDER_EXECUTABLE} ${RIDGES_ADDON_ZIP} $<TARGET_FILE:ridges_cli>)
+  else()
+    add_test(NAME blender_addon COMMAND ${CMAKE_COMMAND} -E echo
+      "blender not found: run scripts/setup.sh (Debian package blender)")
+    set_tests_properties(blender_addon PROPERTIES WILL_FAIL ON)
+  endif()
+  set_tests_properties(blender_addon PROPERTIES TIMEOUT 1200 LABELS blender)
+endif()

@@ -1,0 +1,140 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""bpy.ops.ridges.extract: in the UI modal with a timer (progress in the status bar, ESC
+cancels); from scripts and in background mode it blocks. Errors are reported and leave the scene
+as it was: the result is added only once the job has finished."""
+import bpy
+
+from . import bindings, native_library, scene_result, sources
+
+POLL_SECONDS = 0.1
+
+
+def _add_result(context, started, result):
+    if started.object_matrix is not None:
+        result = result.transformed(started.object_matrix)
+    s = context.scene.ridges
+    return scene_result.build(context.scene, started.source_name, result, s.filters(),
+                              s.thickness, s.show_umbilics)
+
+
+def _summary(result):
+    return (f"Ridges: {result.ridge_count} ridges ({len(result.points)} points), "
+            f"{len(result.umbilic_position)} umbilics")
+
+
+class RIDGES_OT_extract(bpy.types.Operator):
+    """Extract the principal-curvature ridges of the active mesh or volume as curves"""
+    bl_idname = "ridges.extract"
+    bl_label = "Extract Ridges"
+    bl_options = {"REGISTER", "UNDO"}
+
+    _started = None
+    _timer = None
+
+    def _start(self, context):
+        try:
+            self._started = sources.start(context, context.active_object, context.scene.ridges)
+            return True
+        except (bindings.RidgesError, native_library.LibraryError, ValueError) as e:
+            self.report({"ERROR"}, str(e))
+            return False
+
+    def _finish(self, context):
+        """Adds the finished job's result; returns the operator's state."""
+        started, self._started = self._started, None
+        try:
+            job = started.job
+            state = job.wait()
+            if state == bindings.CANCELLED:
+                self.report({"WARNING"}, "Ridges: cancelled")
+                return {"CANCELLED"}
+            if state != bindings.DONE:
+                self.report({"ERROR"}, f"Ridges: {job.error()}")
+                return {"CANCELLED"}
+            result = job.fetch()
+            _add_result(context, started, result)
+            for notice in result.notices:
+                self.report({"INFO"}, "Ridges: " + notice)
+            self.report({"INFO"}, _summary(result))
+            return {"FINISHED"}
+        except Exception as e:  # never let an exception escape into Blender
+            self.report({"ERROR"}, f"Ridges: {e}")
+            return {"CANCELLED"}
+        finally:
+            started.job.free()
+            started.cleanup()
+
+    def execute(self, context):
+        if not self._start(context):
+            return {"CANCELLED"}
+        return self._finish(context)
+
+    def invoke(self, context, event):
+        if bpy.app.background or context.window is None:
+            return self.execute(context)
+        if not self._start(context):
+            return {"CANCELLED"}
+        wm = context.window_manager
+        self._timer = wm.event_timer_add(POLL_SECONDS, window=context.window)
+        wm.modal_handler_add(self)
+        wm.progress_begin(0, 100)
+        return {"RUNNING_MODAL"}
+
+    def modal(self, context, event):
+        if event.type == "ESC":
+            self._started.job.cancel()
+        elif event.type != "TIMER":
+            return {"PASS_THROUGH"}
+        state, progress, stage = self._started.job.poll()
+        if state == bindings.RUNNING:
+            context.window_manager.progress_update(int(100 * progress))
+            context.workspace.status_text_set(
+                f"Ridges: {stage} {100 * progress:.0f} %  (Esc to cancel)")
+            return {"RUNNING_MODAL"}
+        self._end_modal(context)
+        return self._finish(context)
+
+    def cancel(self, context):
+        # Blender ends the modal operator (window closed, file loaded): stop the job too.
+        if self._started is not None:
+            self._started.job.cancel()
+            self._started.job.free()
+            self._started.cleanup()
+            self._started = None
+        self._end_modal(context)
+
+    def _end_modal(self, context):
+        wm = context.window_manager
+        if self._timer is not None:
+            wm.event_timer_remove(self._timer)
+            self._timer = None
+        wm.progress_end()
+        if context.workspace is not None:
+            context.workspace.status_text_set(None)
+
+
+class RIDGES_OT_remove(bpy.types.Operator):
+    """Remove the active object's ridges (its result collection)"""
+    bl_idname = "ridges.remove"
+    bl_label = "Remove Ridges"
+    bl_options = {"REGISTER", "UNDO"}
+
+    def execute(self, context):
+        obj = context.active_object
+        if obj is None or not scene_result.remove(obj.name):
+            self.report({"WARNING"}, "Ridges: the active object has no ridges")
+            return {"CANCELLED"}
+        return {"FINISHED"}
+
+
+classes = (RIDGES_OT_extract, RIDGES_OT_remove)
+
+
+def register():
+    for c in classes:
+        bpy.utils.register_class(c)
+
+
+def unregister():
+    for c in reversed(classes):
+        bpy.utils.unregister_class(c)

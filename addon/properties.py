@@ -1,0 +1,114 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The add-on's settings, on the scene (scene.ridges): what to extract, and how the stored result
+is shown. Display settings redraw the curves at once, without extracting again."""
+import bpy
+from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, StringProperty
+
+from . import styles
+from .result import RIDGE_TYPES, Filters
+
+
+def _redraw(self, context):
+    from . import scene_result
+    scene_result.redraw_all(self.filters(), self.thickness)
+
+
+def _show_umbilics(self, context):
+    from . import scene_result
+    for c in bpy.data.collections:
+        if c.get(scene_result.SOURCE_KEY) is None:
+            continue
+        for obj in c.objects:
+            if obj.get(scene_result.TYPE_KEY) == "umbilics":
+                obj.hide_viewport = obj.hide_render = not self.show_umbilics
+
+
+def _type_toggle(ridge_type):
+    return BoolProperty(name=ridge_type.replace("-", " ").title(), default=True, update=_redraw,
+                        description=f"Show {ridge_type} ridges")
+
+
+class RidgesSettings(bpy.types.PropertyGroup):
+    # -- extraction ---------------------------------------------------------------------------
+    curvatures: EnumProperty(
+        name="Curvatures", default="BOTH",
+        items=[("BOTH", "Both", "Ridges of k1 and of k2"),
+               ("MAX", "Max", "Ridges of the larger curvature k1 only"),
+               ("MIN", "Min", "Ridges of the smaller curvature k2 only")])
+    resolution: IntProperty(
+        name="Resolution", default=128, min=16, max=1024,
+        description="Meshes: voxels of the distance field along the longest side")
+    use_iso: BoolProperty(name="Isovalue", default=False,
+                          description="Use this isovalue instead of the source's default")
+    iso: FloatProperty(name="Isovalue", default=0.0,
+                       description="Volumes: the isovalue of the surface (fog volumes default "
+                                   "to half the largest value, level sets to 0)")
+    grid: StringProperty(name="Grid", default="",
+                         description="Volumes: the grid to use (empty: the first scalar grid)")
+    tolerance: FloatProperty(name="Tolerance", default=1e-6, min=1e-10, max=1e-2, precision=7,
+                             description="Residual tolerance of every ridge point, as a "
+                                         "fraction of the domain diagonal")
+    use_flat_curvature: BoolProperty(
+        name="Flat Curvature", default=False,
+        description="Set the flatness threshold instead of the source's suggestion")
+    flat_curvature: FloatProperty(
+        name="Flat Curvature", default=0.5, min=0.0, max=100.0,
+        description="Parts where |k1| and |k2| are below this (in units of 1 / diagonal) count "
+                    "as flat and get no ridges")
+    threads: IntProperty(name="Threads", default=0, min=0, max=256,
+                         description="Worker threads (0: all cores)")
+    surface_mesh: BoolProperty(name="Isosurface", default=False,
+                               description="Also add the surface the ridges lie on as a mesh")
+    # -- display (live) -----------------------------------------------------------------------
+    min_length: FloatProperty(name="Min Length", default=0.0, min=0.0, max=10.0, precision=4,
+                              step=0.1, update=_redraw,
+                              description="Hide ridges shorter than this fraction of the "
+                                          "domain diagonal")
+    min_strength: FloatProperty(name="Min Strength", default=0.0, min=0.0, update=_redraw,
+                                description="Hide ridges whose integral of |k| is below this")
+    min_sharpness: FloatProperty(name="Min Sharpness", default=0.0, min=0.0, update=_redraw,
+                                 description="Hide ridges whose sharpness (scale-free) is below "
+                                             "this")
+    thickness: FloatProperty(name="Thickness", default=styles.DEFAULT_THICKNESS, min=0.0,
+                             max=0.05, precision=4, step=0.01, update=_redraw,
+                             description="Curve radius as a fraction of the domain diagonal "
+                                         "(crests are drawn thicker)")
+    show_umbilics: BoolProperty(name="Umbilics", default=True, update=_show_umbilics,
+                                description="Show the umbilic markers")
+    show_max_crest: _type_toggle("max-crest")
+    show_max_elliptic: _type_toggle("max-elliptic")
+    show_max_hyperbolic: _type_toggle("max-hyperbolic")
+    show_min_crest: _type_toggle("min-crest")
+    show_min_elliptic: _type_toggle("min-elliptic")
+    show_min_hyperbolic: _type_toggle("min-hyperbolic")
+
+    def filters(self):
+        types = tuple(t for t in RIDGE_TYPES if getattr(self, "show_" + t.replace("-", "_")))
+        return Filters(self.min_length, self.min_strength, self.min_sharpness, types)
+
+    def params(self):
+        """Keyword arguments for bindings.make_params."""
+        return dict(
+            curvatures=self.curvatures,
+            iso=self.iso if self.use_iso else None,
+            resolution=self.resolution,
+            tolerance=self.tolerance,
+            flat_curvature=self.flat_curvature if self.use_flat_curvature else None,
+            threads=self.threads,
+            surface_mesh=1 if self.surface_mesh else 0,
+        )
+
+
+classes = (RidgesSettings,)
+
+
+def register():
+    for c in classes:
+        bpy.utils.register_class(c)
+    bpy.types.Scene.ridges = bpy.props.PointerProperty(type=RidgesSettings)
+
+
+def unregister():
+    del bpy.types.Scene.ridges
+    for c in reversed(classes):
+        bpy.utils.unregister_class(c)

@@ -1,0 +1,103 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""An extraction result as numpy arrays, and the filtering and splitting by ridge type that the
+scene's curves are drawn from (no Blender needed, so it is tested on its own)."""
+from dataclasses import dataclass, field
+
+import numpy as np
+
+# Ridge types: curvature (max = ridge of k1, min = ridge of k2) and per-point class, in the order
+# of the C ABI's enums (type id = 3 * curvature + class).
+CURVATURES = ("max", "min")
+CLASSES = ("crest", "elliptic", "hyperbolic")
+RIDGE_TYPES = tuple(f"{c}-{k}" for c in CURVATURES for k in CLASSES)
+UMBILIC_KINDS = ("lemon", "star", "monstar", "degenerate")
+END_REASONS = ("closed", "umbilic", "boundary", "junction", "degenerate", "limit")
+
+
+@dataclass
+class RidgeResult:
+    """What ridges_job_fetch returns (see ridges.h for the meaning of each array)."""
+    points: np.ndarray            # (P, 3) world coordinates
+    offsets: np.ndarray           # (R + 1,)
+    point_class: np.ndarray       # (P,) 0 crest, 1 elliptic, 2 hyperbolic
+    k1: np.ndarray
+    k2: np.ndarray
+    residual: np.ndarray
+    curvature: np.ndarray         # (R,) 0 max, 1 min
+    closed: np.ndarray
+    ends: np.ndarray              # (R, 2)
+    length: np.ndarray
+    strength: np.ndarray
+    sharpness: np.ndarray
+    umbilic_position: np.ndarray  # (U, 3)
+    umbilic_index: np.ndarray
+    umbilic_kind: np.ndarray
+    umbilic_ridges: np.ndarray
+    umbilic_k: np.ndarray
+    surface_vertices: np.ndarray  # (V, 3), empty unless asked for
+    surface_triangles: np.ndarray
+    diagonal: float = 1.0         # of the field's domain: relative lengths refer to it
+    notices: list = field(default_factory=list)
+
+    @property
+    def ridge_count(self):
+        return len(self.offsets) - 1
+
+    def transformed(self, matrix):
+        """A copy moved by a 4x4 matrix (rows), for sources whose result is in object space."""
+        m = np.asarray(matrix, dtype=np.float64).reshape(4, 4)
+        out = RidgeResult(**{k: getattr(self, k) for k in self.__dataclass_fields__})
+
+        def move(p):
+            return (p @ m[:3, :3].T + m[:3, 3]).astype(p.dtype) if len(p) else p
+        out.points = move(self.points)
+        out.umbilic_position = move(self.umbilic_position)
+        out.surface_vertices = move(self.surface_vertices)
+        return out
+
+
+@dataclass
+class Filters:
+    """Which ridges are drawn: lengths relative to the domain diagonal, like the CLI's
+    --min-length; strength and sharpness as defined in DESIGN.md section 6."""
+    min_length: float = 0.0
+    min_strength: float = 0.0
+    min_sharpness: float = 0.0
+    types: tuple = RIDGE_TYPES
+
+
+def kept_ridges(result, filters):
+    """Boolean mask over ridges that pass the filters."""
+    return ((result.length >= filters.min_length * result.diagonal)
+            & (result.strength >= filters.min_strength)
+            & (result.sharpness >= filters.min_sharpness))
+
+
+def typed_polylines(result, filters=Filters()):
+    """{ridge type: [index arrays into result.points]} for the kept ridges. A ridge whose points
+    change class is cut into runs; consecutive runs share their boundary point, so the drawn
+    network stays connected."""
+    out = {t: [] for t in RIDGE_TYPES if t in filters.types}
+    if result.ridge_count == 0 or not out:
+        return out
+    counts = np.diff(result.offsets)
+    ridge_of_point = np.repeat(np.arange(result.ridge_count), counts)
+    type_id = result.curvature[ridge_of_point].astype(np.int64) * 3 + result.point_class
+    keep = kept_ridges(result, filters)
+    n = len(type_id)
+    # A run starts at a ridge's first point or where the type changes.
+    start = np.zeros(n, dtype=bool)
+    start[result.offsets[:-1][counts > 0]] = True
+    start[1:] |= type_id[1:] != type_id[:-1]
+    starts = np.flatnonzero(start)
+    stops = np.append(starts[1:], n)  # exclusive
+    ridge_end = result.offsets[1:][ridge_of_point[starts]]
+    # Share the next run's first point when it belongs to the same ridge.
+    stops = np.where(stops < ridge_end, stops + 1, stops)
+    for s, e in zip(starts.tolist(), stops.tolist()):
+        if e - s < 2 or not keep[ridge_of_point[s]]:
+            continue
+        name = RIDGE_TYPES[type_id[s]]
+        if name in out:
+            out[name].append(np.arange(s, e))
+    return out

@@ -1,0 +1,111 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""From a Blender object to a native job: an evaluated mesh (modifiers applied) with its world
+matrix, or a volume's file for the current frame with a grid chosen among its grids."""
+import os
+import tempfile
+from dataclasses import dataclass
+
+import bpy
+import numpy as np
+
+from .bindings import Job, RidgesError, make_params
+
+SCALAR_GRID_TYPES = {"FLOAT", "DOUBLE", "INT", "INT64", "BOOLEAN"}
+
+
+@dataclass
+class StartedJob:
+    job: Job
+    source_name: str
+    # Volumes: the result is in the VDB's world; the object's matrix then places it.
+    object_matrix: object = None
+    temporary_file: str = ""
+
+    def cleanup(self):
+        if self.temporary_file and os.path.exists(self.temporary_file):
+            os.remove(self.temporary_file)
+        self.temporary_file = ""
+
+
+def mesh_arrays(obj, depsgraph):
+    """(vertices (V, 3) float32, triangles (T, 3) int32) of the evaluated object, in object
+    coordinates."""
+    evaluated = obj.evaluated_get(depsgraph)
+    mesh = evaluated.to_mesh()
+    try:
+        mesh.calc_loop_triangles()
+        vertices = np.empty(len(mesh.vertices) * 3, np.float32)
+        mesh.vertices.foreach_get("co", vertices)
+        triangles = np.empty(len(mesh.loop_triangles) * 3, np.int32)
+        mesh.loop_triangles.foreach_get("vertices", triangles)
+    finally:
+        evaluated.to_mesh_clear()
+    return vertices.reshape(-1, 3), triangles.reshape(-1, 3)
+
+
+def matrix_rows(matrix):
+    return np.array([list(row) for row in matrix], dtype=np.float64)
+
+
+def volume_file(volume):
+    """(path of the current frame's VDB, temporary copy or ""): packed volumes are written to a
+    temporary file first."""
+    if volume.packed_file is not None:
+        fd, path = tempfile.mkstemp(suffix=".vdb", prefix="ridges-")
+        with os.fdopen(fd, "wb") as f:
+            f.write(volume.packed_file.data)
+        return path, path
+    if not volume.filepath:
+        raise RidgesError(f"volume '{volume.name}' has no file (procedural volumes cannot be "
+                          "read from Python: bake or export it to a .vdb first)")
+    volume.grids.load()
+    path = volume.grids.frame_filepath or volume.filepath
+    path = bpy.path.abspath(path, library=volume.library)
+    if not os.path.isfile(path):
+        raise RidgesError(f"volume '{volume.name}': file not found: {path}")
+    return path, ""
+
+
+def choose_grid(volume, wanted):
+    """The grid name to extract: `wanted` if given (it must exist), else the first scalar grid."""
+    volume.grids.load()
+    if volume.grids.error_message:
+        raise RidgesError(f"volume '{volume.name}': {volume.grids.error_message}")
+    grids = [(g.name, g.data_type) for g in volume.grids]
+    if not grids:
+        raise RidgesError(f"volume '{volume.name}' has no grids")
+    names = ", ".join(f"{n} ({t.lower()})" for n, t in grids)
+    if wanted:
+        if wanted not in [n for n, _ in grids]:
+            raise RidgesError(f"volume '{volume.name}' has no grid '{wanted}'; it has {names}")
+        return wanted
+    for name, data_type in grids:
+        if data_type in SCALAR_GRID_TYPES:
+            return name
+    raise RidgesError(f"volume '{volume.name}' has no scalar grid; it has {names}")
+
+
+def start(context, obj, settings):
+    """Starts the job for `obj` with the scene's settings; raises RidgesError for objects it
+    cannot take (nothing in the scene changes)."""
+    if obj is None:
+        raise RidgesError("no active object: select a mesh or a volume object")
+    params = make_params(**settings.params())
+    if obj.type == "MESH":
+        vertices, triangles = mesh_arrays(obj, context.evaluated_depsgraph_get())
+        if len(triangles) == 0:
+            raise RidgesError(f"mesh '{obj.name}' has no faces")
+        job = Job.start_mesh(vertices, triangles, matrix_rows(obj.matrix_world), params)
+        return StartedJob(job, obj.name)
+    if obj.type == "VOLUME":
+        volume = obj.data
+        path, temporary = volume_file(volume)
+        try:
+            grid = choose_grid(volume, settings.grid)
+            job = Job.start_file(path, grid, params)
+        except BaseException:
+            if temporary:
+                os.remove(temporary)
+            raise
+        return StartedJob(job, obj.name, matrix_rows(obj.matrix_world), temporary)
+    raise RidgesError(f"'{obj.name}' is a {obj.type.lower()} object: select a mesh or a volume")

@@ -1,0 +1,95 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""View3D > Sidebar > Ridges: the extraction settings, the button, and the live display
+settings of the stored result."""
+import bpy
+
+from . import scene_result
+from .result import CLASSES
+
+
+class RIDGES_PT_extract(bpy.types.Panel):
+    bl_label = "Ridges"
+    bl_idname = "RIDGES_PT_extract"
+    bl_space_type = "VIEW_3D"
+    bl_region_type = "UI"
+    bl_category = "Ridges"
+
+    def draw(self, context):
+        layout = self.layout
+        s = context.scene.ridges
+        obj = context.active_object
+        col = layout.column()
+        col.use_property_split = True
+        col.prop(s, "curvatures")
+        if obj is not None and obj.type == "VOLUME":
+            col.prop(s, "grid")
+            row = col.row(heading="Isovalue")
+            row.prop(s, "use_iso", text="")
+            sub = row.row()
+            sub.active = s.use_iso
+            sub.prop(s, "iso", text="")
+        else:
+            col.prop(s, "resolution")
+        col.prop(s, "surface_mesh")
+        layout.operator("ridges.extract", icon="IPO_EASE_IN_OUT")
+        if obj is not None and scene_result.source_collection(obj.name) is not None:
+            layout.operator("ridges.remove", icon="X")
+
+
+class RIDGES_PT_display(bpy.types.Panel):
+    bl_label = "Display"
+    bl_parent_id = "RIDGES_PT_extract"
+    bl_space_type = "VIEW_3D"
+    bl_region_type = "UI"
+    bl_category = "Ridges"
+
+    def draw(self, context):
+        layout = self.layout
+        s = context.scene.ridges
+        col = layout.column()
+        col.use_property_split = True
+        col.prop(s, "thickness")
+        col.prop(s, "min_length")
+        col.prop(s, "min_strength")
+        col.prop(s, "min_sharpness")
+        grid = layout.grid_flow(columns=2, even_columns=True)
+        for curvature in ("max", "min"):
+            box = grid.column(align=True)
+            box.label(text=curvature.title())
+            for kind in CLASSES:
+                box.prop(s, f"show_{curvature}_{kind}", text=kind.title(), toggle=True)
+        layout.prop(s, "show_umbilics")
+
+
+class RIDGES_PT_advanced(bpy.types.Panel):
+    bl_label = "Advanced"
+    bl_parent_id = "RIDGES_PT_extract"
+    bl_space_type = "VIEW_3D"
+    bl_region_type = "UI"
+    bl_category = "Ridges"
+    bl_options = {"DEFAULT_CLOSED"}
+
+    def draw(self, context):
+        s = context.scene.ridges
+        col = self.layout.column()
+        col.use_property_split = True
+        col.prop(s, "tolerance")
+        row = col.row(heading="Flat Curvature")
+        row.prop(s, "use_flat_curvature", text="")
+        sub = row.row()
+        sub.active = s.use_flat_curvature
+        sub.prop(s, "flat_curvature", text="")
+        col.prop(s, "threads")
+
+
+classes = (RIDGES_PT_extract, RIDGES_PT_display, RIDGES_PT_advanced)
+
+
+def register():
+    for c in classes:
+        bpy.utils.register_class(c)
+
+
+def unregister():
+    for c in reversed(classes):
+        bpy.utils.unregister_class(c)

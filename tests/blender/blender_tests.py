@@ -1,0 +1,370 @@
+"""The add-on in headless Blender: install the zip, enable it, extract from meshes and volumes,
+check the scene against the native result and the ellipsoid's closed form, bad inputs.
+
+Run by run_blender_tests.py:  blender -b --factory-startup --python-exit-code 1 --python
+blender_tests.py -- --zip ZIP --cli RIDGES_CLI --case main|no-library
+"""
+import argparse
+import math
+import os
+import subprocess
+import sys
+import unittest
+
+import bmesh
+import bpy
+import numpy as np
+from mathutils import Euler, Matrix, Vector
+
+ARGS = None
+A, B, C = 3.0, 2.0, 1.0  # ellipsoid semi-axes (DESIGN.md section 4)
+
+
+def umbilics_body():
+    ux = A * math.sqrt((A * A - B * B) / (A * A - C * C))
+    uz = C * math.sqrt((B * B - C * C) / (A * A - C * C))
+    return [Vector((sx * ux, 0, sz * uz)) for sx in (-1, 1) for sz in (-1, 1)]
+
+
+def install_addon():
+    bpy.ops.preferences.addon_install(filepath=ARGS.zip, overwrite=True)
+    bpy.ops.preferences.addon_enable(module="ridges")
+    import ridges
+    return ridges
+
+
+def new_object(name, data):
+    obj = bpy.data.objects.new(name, data)
+    bpy.context.scene.collection.objects.link(obj)
+    return obj
+
+
+def make_active(obj):
+    for o in bpy.context.view_layer.objects:
+        o.select_set(False)
+    if obj is not None:
+        obj.select_set(True)
+    bpy.context.view_layer.objects.active = obj
+
+
+def unit_sphere_mesh(name, segments=192, rings=96):
+    mesh = bpy.data.meshes.new(name)
+    bm = bmesh.new()
+    bmesh.ops.create_uvsphere(bm, u_segments=segments, v_segments=rings, radius=1.0)
+    bm.to_mesh(mesh)
+    bm.free()
+    return mesh
+
+
+def ellipsoid_object(name="Ellipsoid"):
+    """A unit UV sphere whose object transform makes it the ellipsoid, rotated and moved."""
+    obj = new_object(name, unit_sphere_mesh(name))
+    obj.scale = (A, B, C)
+    obj.rotation_euler = Euler((0.3, -0.2, 0.5))
+    obj.location = (1.0, -2.0, 0.5)
+    bpy.context.view_layer.update()
+    return obj
+
+
+def scene_snapshot():
+    """Every datablock name the add-on could touch, and the scene's object list."""
+    pools = ("objects", "collections", "materials", "curves", "meshes", "volumes")
+    names = {p: sorted(b.name for b in getattr(bpy.data, p)) for p in pools}
+    names["scene objects"] = sorted(o.name for o in bpy.context.scene.objects)
+    return names
+
+
+def write_ellipsoid_obj(path, segments=192, rings=96):
+    """The ellipsoid as an OBJ file (for the CLI's convert), in its body frame."""
+    with open(path, "w") as f:
+        f.write("v 0 0 %r\n" % C)
+        for i in range(1, rings):
+            th = math.pi * i / rings
+            for j in range(segments):
+                ph = 2 * math.pi * j / segments
+                f.write("v %r %r %r\n" % (A * math.sin(th) * math.cos(ph),
+                                          B * math.sin(th) * math.sin(ph), C * math.cos(th)))
+        f.write("v 0 0 %r\n" % -C)
+        south = 2 + (rings - 1) * segments  # 1-based
+        for j in range(segments):
+            j1 = (j + 1) % segments
+            f.write(f"f 1 {2 + j} {2 + j1}\n")
+            last = 2 + (rings - 2) * segments
+            f.write(f"f {south} {last + j1} {last + j}\n")
+            for i in range(1, rings - 1):
+                a, b = 2 + (i - 1) * segments, 2 + i * segments
+                f.write(f"f {a + j} {b + j} {b + j1}\nf {a + j} {b + j1} {a + j1}\n")
+
+
+class AddonTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.ridges = install_addon()
+        # Facets of the test meshes stay below a voxel of the distance field, so the distance
+        # field is smooth and the ellipsoid's closed form applies.
+        bpy.context.scene.ridges.resolution = 64
+        from ridges import bindings, result, scene_result, sources, styles
+        cls.bindings, cls.result, cls.scene_result = bindings, result, scene_result
+        cls.sources, cls.styles = sources, styles
+
+    def extract(self, obj):
+        make_active(obj)
+        return bpy.ops.ridges.extract()
+
+    def curves_of(self, source_name):
+        c = self.scene_result.source_collection(source_name)
+        self.assertIsNotNone(c, "no result collection")
+        return c, {o["ridge_type"]: o for o in c.objects if "ridge_type" in o}
+
+    def native_result(self, obj):
+        started = self.sources.start(bpy.context, obj, bpy.context.scene.ridges)
+        try:
+            res = self.bindings.run(started.job)
+        finally:
+            started.cleanup()
+        if started.object_matrix is not None:
+            res = res.transformed(started.object_matrix)
+        return res
+
+    # -- the add-on as installed -------------------------------------------------------------
+    def test_installed_from_the_zip(self):
+        path = os.path.realpath(self.ridges.__file__)
+        self.assertTrue(path.startswith(os.path.realpath(os.environ["RIDGES_TMP"])), path)
+        self.assertTrue(os.path.isfile(os.path.join(os.path.dirname(path), "libridges.so")))
+        self.assertTrue(hasattr(bpy.ops.ridges, "extract"))
+        self.assertTrue(hasattr(bpy.context.scene, "ridges"))
+        self.assertTrue(self.bindings.version())
+
+    def test_typed_polylines_cut_ridges_at_class_changes(self):
+        # Two ridges: a max ridge crest, crest, hyperbolic, hyperbolic and a short min ridge.
+        R = self.result
+        n = 7
+        res = R.RidgeResult(
+            points=np.arange(3 * n, dtype=float).reshape(n, 3), offsets=np.array([0, 4, n]),
+            point_class=np.array([0, 0, 2, 2, 1, 1, 1], np.int8),
+            k1=np.zeros(n), k2=np.zeros(n), residual=np.zeros(n),
+            curvature=np.array([0, 1], np.int8), closed=np.zeros(2, np.int8),
+            ends=np.zeros((2, 2), np.int8), length=np.array([3.0, 0.5]),
+            strength=np.array([1.0, 1.0]), sharpness=np.array([1.0, 1.0]),
+            umbilic_position=np.zeros((0, 3)), umbilic_index=np.zeros(0),
+            umbilic_kind=np.zeros(0, np.int8), umbilic_ridges=np.zeros(0, np.int32),
+            umbilic_k=np.zeros(0), surface_vertices=np.zeros((0, 3), np.float32),
+            surface_triangles=np.zeros((0, 3), np.int32), diagonal=1.0)
+        runs = {k: [list(i) for i in v] for k, v in R.typed_polylines(res).items() if v}
+        # The crest run shares its last point with the hyperbolic run: the curve stays connected.
+        self.assertEqual(runs, {"max-crest": [[0, 1, 2]], "max-hyperbolic": [[2, 3]],
+                                "min-elliptic": [[4, 5, 6]]})
+        runs = R.typed_polylines(res, R.Filters(min_length=1.0))
+        self.assertEqual(runs["min-elliptic"], [])
+        self.assertEqual(len(runs["max-crest"]), 1)
+
+    # -- meshes --------------------------------------------------------------------------------
+    def test_ellipsoid_mesh(self):
+        obj = ellipsoid_object("EllipsoidMesh")
+        self.assertEqual(self.extract(obj), {"FINISHED"})
+        coll, typed = self.curves_of(obj.name)
+        self.assertIn(coll.name, [c.name for c in bpy.context.scene.collection.children])
+        types = self.result.RIDGE_TYPES
+        self.assertEqual(sorted(k for k in typed if k in types), sorted(types))
+
+        # Umbilics: the closed form moved by the object's world matrix, within a voxel.
+        um = typed["umbilics"]
+        self.assertEqual(um.instance_type, "VERTS")
+        world = [obj.matrix_world @ Vector((p.x / A, p.y / B, p.z / C)) for p in umbilics_body()]
+        got = [um.matrix_world @ v.co for v in um.data.vertices]
+        self.assertEqual(len(got), 4)
+        voxel = 2 * A / bpy.context.scene.ridges.resolution
+        for p in got:
+            self.assertLess(min((p - w).length for w in world), voxel)
+
+        # The curves are the native result, split by type.
+        native = self.native_result(obj)
+        expected = self.result.typed_polylines(native, bpy.context.scene.ridges.filters())
+        for kind in types:
+            curve = typed[kind].data
+            self.assertEqual(len(curve.splines), len(expected[kind]), kind)
+            self.assertEqual(sum(len(s.points) for s in curve.splines),
+                             sum(len(i) for i in expected[kind]), kind)
+        # The ellipsoid's ridge types (DESIGN.md section 4): crest z = 0, elliptic min x = 0,
+        # hyperbolic max and min on y = 0.
+        for kind in ("max-crest", "min-elliptic", "max-hyperbolic", "min-hyperbolic"):
+            self.assertGreater(len(typed[kind].data.splines), 0, kind)
+        # Every curve point lies on the ellipsoid (within the distance field's accuracy).
+        inverse = obj.matrix_world.inverted()
+        worst = 0.0
+        for kind in types:
+            for s in typed[kind].data.splines:
+                for p in s.points:
+                    q = inverse @ Vector(p.co[:3])
+                    worst = max(worst, abs(q.length - 1.0))
+        self.assertLess(worst, 0.02)
+
+        # Materials coloured by type, visible in every engine; crests thicker.
+        for kind in types + ("umbilics",):
+            o = typed[kind] if kind != "umbilics" else um.children[0]
+            mat = o.data.materials[0]
+            self.assertEqual(tuple(round(c, 4) for c in mat.diffuse_color[:3]),
+                             tuple(round(c, 4) for c in self.styles.COLOURS[kind]))
+            base = mat.node_tree.nodes["Principled BSDF"].inputs["Base Color"].default_value
+            self.assertAlmostEqual(base[2], self.styles.COLOURS[kind][2], places=4)
+        self.assertGreater(typed["max-crest"].data.bevel_depth,
+                           typed["max-elliptic"].data.bevel_depth)
+
+    def test_filters_and_thickness_update_live(self):
+        obj = ellipsoid_object("EllipsoidFilters")
+        self.extract(obj)
+        s = bpy.context.scene.ridges
+        _, typed = self.curves_of(obj.name)
+        before = {k: len(o.data.splines) for k, o in typed.items() if k in self.result.RIDGE_TYPES}
+        depth = typed["max-crest"].data.bevel_depth
+        try:
+            s.show_max_crest = False
+            self.assertEqual(len(typed["max-crest"].data.splines), 0)
+            s.show_max_crest = True
+            self.assertEqual(len(typed["max-crest"].data.splines), before["max-crest"])
+            s.min_length = 5.0  # longer than any ridge of the ellipsoid: nothing is left
+            self.assertEqual(sum(len(o.data.splines) for k, o in typed.items() if k in before), 0)
+            s.min_length = 0.0
+            self.assertEqual({k: len(typed[k].data.splines) for k in before}, before)
+            s.thickness *= 2
+            self.assertAlmostEqual(typed["max-crest"].data.bevel_depth, 2 * depth, places=6)
+            s.show_umbilics = False
+            self.assertTrue(typed["umbilics"].hide_render)
+        finally:
+            s.property_unset("thickness")
+            s.show_umbilics = True
+
+    def test_extracting_again_replaces_the_result(self):
+        obj = ellipsoid_object("EllipsoidAgain")
+        self.extract(obj)
+        names = sorted(o.name for o in self.curves_of(obj.name)[0].objects)
+        self.extract(obj)
+        collections = [c for c in bpy.data.collections if c.get("ridges_source") == obj.name]
+        self.assertEqual(len(collections), 1)
+        self.assertEqual(sorted(o.name for o in collections[0].objects), names)
+        self.assertEqual(bpy.ops.ridges.remove(), {"FINISHED"})
+        self.assertIsNone(self.scene_result.source_collection(obj.name))
+
+    def test_isosurface_option(self):
+        s = bpy.context.scene.ridges
+        obj = ellipsoid_object("EllipsoidSurface")
+        s.surface_mesh = True
+        try:
+            self.extract(obj)
+        finally:
+            s.surface_mesh = False
+        _, typed = self.curves_of(obj.name)
+        surf = typed["surface"].data
+        self.assertGreater(len(surf.polygons), 1000)
+        inverse = obj.matrix_world.inverted()
+        worst = max(abs((inverse @ v.co).length - 1.0) for v in surf.vertices)
+        self.assertLess(worst, 0.02)
+
+    # -- volumes -------------------------------------------------------------------------------
+    def test_vdb_volume(self):
+        tmp = os.environ["RIDGES_TMP"]
+        obj_path, vdb_path = os.path.join(tmp, "ellipsoid.obj"), os.path.join(tmp, "ellipsoid.vdb")
+        write_ellipsoid_obj(obj_path)
+        r = subprocess.run([ARGS.cli, "convert", obj_path, vdb_path, "--resolution", "64"],
+                           capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        volume = bpy.data.volumes.new("EllipsoidVolume")
+        volume.filepath = vdb_path
+        obj = new_object("EllipsoidVolume", volume)
+        obj.location = (0.5, 0.25, -1.0)
+        bpy.context.view_layer.update()
+        self.assertEqual(self.extract(obj), {"FINISHED"})
+        _, typed = self.curves_of(obj.name)
+        got = [v.co for v in typed["umbilics"].data.vertices]
+        self.assertEqual(len(got), 4)
+        world = [p + obj.location for p in umbilics_body()]
+        for p in got:
+            self.assertLess(min((p - w).length for w in world), 2 * A / 64)
+        native = self.native_result(obj)
+        self.assertEqual(sum(len(o.data.splines) for k, o in typed.items()
+                             if k in self.result.RIDGE_TYPES),
+                         sum(len(v) for v in self.result.typed_polylines(native).values()))
+        # A grid that the file does not have: a clear error naming the grids it has.
+        s = bpy.context.scene.ridges
+        s.grid = "density"
+        try:
+            before = scene_snapshot()
+            with self.assertRaises(RuntimeError) as ctx:
+                self.extract(obj)
+            self.assertIn("has no grid 'density'", str(ctx.exception))
+            self.assertEqual(scene_snapshot(), before)
+        finally:
+            s.grid = ""
+
+    # -- cancelling ----------------------------------------------------------------------------
+    def test_cancel(self):
+        params = self.bindings.make_params(seed_spacing=0.002)
+        job = self.bindings.Job.start_polynomial("x^4-5*x^2+y^4-5*y^2+z^4-5*z^2+11.8",
+                                                 (-3, 3, -3, 3, -3, 3), params)
+        job.cancel()
+        self.assertEqual(job.wait(), self.bindings.CANCELLED)
+        with self.assertRaises(self.bindings.RidgesError):
+            job.fetch()
+        job.free()
+
+    # -- bad input leaves the scene as it was ---------------------------------------------------
+    def assert_refused(self, obj, text):
+        make_active(obj)
+        before = scene_snapshot()
+        with self.assertRaises(RuntimeError) as ctx:
+            bpy.ops.ridges.extract()
+        self.assertIn(text, str(ctx.exception))
+        self.assertEqual(scene_snapshot(), before)
+
+    def test_bad_inputs(self):
+        self.assert_refused(new_object("EmptyMesh", bpy.data.meshes.new("EmptyMesh")),
+                            "has no faces")
+        self.assert_refused(new_object("NoFileVolume", bpy.data.volumes.new("NoFileVolume")),
+                            "has no file")
+        missing = bpy.data.volumes.new("MissingVolume")
+        missing.filepath = "/nonexistent/missing.vdb"
+        self.assert_refused(new_object("MissingVolume", missing), "MissingVolume")
+        self.assert_refused(new_object("TestCamera", bpy.data.cameras.new("TestCamera")),
+                            "'TestCamera' is a camera object")
+        self.assert_refused(None, "no active object")
+        # Refused by the native library (the job fails): its message reaches the user.
+        bad = new_object("NanMesh", bpy.data.meshes.new("NanMesh"))
+        bad.data.from_pydata([(0, 0, 0), (1, 0, 0), (0, math.nan, 0)], [], [(0, 1, 2)])
+        self.assert_refused(bad, "is not finite")
+
+
+class NoLibraryTest(unittest.TestCase):
+    """The add-on enables without its library and says clearly why it cannot extract."""
+
+    def test_missing_library_is_reported(self):
+        import addon_utils
+        bpy.ops.preferences.addon_install(filepath=ARGS.zip, overwrite=True)
+        folder = [os.path.dirname(m.__file__) for m in addon_utils.modules()
+                  if m.__name__ == "ridges"][0]
+        os.remove(os.path.join(folder, "libridges.so"))
+        bpy.ops.preferences.addon_enable(module="ridges")
+        obj = ellipsoid_object()
+        make_active(obj)
+        before = scene_snapshot()
+        with self.assertRaises(RuntimeError) as ctx:
+            bpy.ops.ridges.extract()
+        self.assertIn("cannot load the Ridges native library", str(ctx.exception))
+        self.assertEqual(scene_snapshot(), before)
+
+
+def main():
+    global ARGS
+    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--zip", required=True)
+    parser.add_argument("--cli", required=True)
+    parser.add_argument("--case", default="main")
+    ARGS = parser.parse_args(argv)
+    case = AddonTest if ARGS.case == "main" else NoLibraryTest
+    suite = unittest.defaultTestLoader.loadTestsFromTestCase(case)
+    result = unittest.TextTestRunner(verbosity=2).run(suite)
+    if not result.wasSuccessful():
+        raise SystemExit(1)
+
+
+main()
