@@ -38,6 +38,7 @@ class Params(ctypes.Structure):
         ("flat_curvature", ctypes.c_double),
         ("threads", ctypes.c_int),
         ("surface_mesh", ctypes.c_int),
+        ("smoothing", ctypes.c_int),
     ]
 
 

@@ -8,6 +8,9 @@ from . import bindings, native_library, scene_result, sources
 
 POLL_SECONDS = 0.1
 
+# Modal extractions in progress: (source name, progress, stage), for the panel.
+running = {}
+
 
 def _add_result(context, started, result):
     if started.object_matrix is not None:
@@ -78,6 +81,7 @@ class RIDGES_OT_extract(bpy.types.Operator):
         self._timer = wm.event_timer_add(POLL_SECONDS, window=context.window)
         wm.modal_handler_add(self)
         wm.progress_begin(0, 100)
+        running[self._started.source_name] = (0.0, "starting")
         return {"RUNNING_MODAL"}
 
     def modal(self, context, event):
@@ -87,6 +91,10 @@ class RIDGES_OT_extract(bpy.types.Operator):
             return {"PASS_THROUGH"}
         state, progress, stage = self._started.job.poll()
         if state == bindings.RUNNING:
+            running[self._started.source_name] = (progress, stage)
+            for area in context.screen.areas if context.screen else ():
+                if area.type == "VIEW_3D":
+                    area.tag_redraw()
             context.window_manager.progress_update(int(100 * progress))
             context.workspace.status_text_set(
                 f"Ridges: {stage} {100 * progress:.0f} %  (Esc to cancel)")
@@ -97,6 +105,7 @@ class RIDGES_OT_extract(bpy.types.Operator):
     def cancel(self, context):
         # Blender ends the modal operator (window closed, file loaded): stop the job too.
         if self._started is not None:
+            running.pop(self._started.source_name, None)
             self._started.job.cancel()
             self._started.job.free()
             self._started.cleanup()
@@ -104,6 +113,8 @@ class RIDGES_OT_extract(bpy.types.Operator):
         self._end_modal(context)
 
     def _end_modal(self, context):
+        if self._started is not None:
+            running.pop(self._started.source_name, None)
         wm = context.window_manager
         if self._timer is not None:
             wm.event_timer_remove(self._timer)

@@ -55,6 +55,10 @@ class RidgesSettings(bpy.types.PropertyGroup):
         name="Flat Curvature", default=0.5, min=0.0, max=100.0,
         description="Parts where |k1| and |k2| are below this (in units of 1 / diagonal) count "
                     "as flat and get no ridges")
+    smoothing: IntProperty(
+        name="Smoothing", default=-1, min=-1, max=20,
+        description="Meshes: Gaussian passes on the distance field against facet creases "
+                    "(-1: automatic, one pass; 0: none)")
     threads: IntProperty(name="Threads", default=0, min=0, max=256,
                          description="Worker threads (0: all cores)")
     surface_mesh: BoolProperty(name="Isosurface", default=False,
@@ -95,6 +99,7 @@ class RidgesSettings(bpy.types.PropertyGroup):
             tolerance=self.tolerance,
             flat_curvature=self.flat_curvature if self.use_flat_curvature else None,
             threads=self.threads,
+            smoothing=self.smoothing,
             surface_mesh=1 if self.surface_mesh else 0,
         )
 

@@ -3,7 +3,7 @@
 settings of the stored result."""
 import bpy
 
-from . import scene_result
+from . import operators, scene_result
 from .result import CLASSES
 
 
@@ -31,6 +31,9 @@ class RIDGES_PT_extract(bpy.types.Panel):
         else:
             col.prop(s, "resolution")
         col.prop(s, "surface_mesh")
+        for name, (progress, stage) in operators.running.items():
+            layout.label(text=f"{name}: {stage} {100 * progress:.0f} % (Esc cancels)",
+                         icon="SORTTIME")
         layout.operator("ridges.extract", icon="IPO_EASE_IN_OUT")
         if obj is not None and scene_result.source_collection(obj.name) is not None:
             layout.operator("ridges.remove", icon="X")
@@ -79,6 +82,7 @@ class RIDGES_PT_advanced(bpy.types.Panel):
         sub = row.row()
         sub.active = s.use_flat_curvature
         sub.prop(s, "flat_curvature", text="")
+        col.prop(s, "smoothing")
         col.prop(s, "threads")
 
 

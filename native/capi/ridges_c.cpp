@@ -49,6 +49,7 @@ ridges::SourceSpec spec_from(const ridges_params& p) {
   spec.interior = to_interior(p.interior);
   spec.resolution = p.resolution;
   spec.degree = p.degree;
+  spec.smoothing = p.smoothing;
   return spec;
 }
 
@@ -192,6 +193,7 @@ void ridges_params_init(ridges_params* p) {
   p->flat_curvature = -1;
   p->threads = e.threads;
   p->surface_mesh = 0;
+  p->smoothing = s.smoothing;
 }
 
 int ridges_job_start_mesh(const float* xyz, size_t vertex_count, const int* triangles,

@@ -24,6 +24,9 @@ void SourceOptions::add_to(CLI::App& command) {
       .add_option("--resolution", resolution,
                   "Meshes and point clouds: voxels along the longest side")
       ->capture_default_str();
+  command.add_option("--smoothing", smoothing,
+                     "Meshes and point clouds: Gaussian passes (one voxel) on the distance field "
+                     "(default 1 for meshes, 2 for point clouds; 0: none)");
   command.add_option("--degree", degree, "B-spline degree of grid sources (3..7)")
       ->capture_default_str();
   command.add_option("--raw-size", raw_size, "Raw volumes: NX NY NZ")->expected(3);
@@ -46,6 +49,7 @@ SourceSpec SourceOptions::spec() const {
   if (iso_option && iso_option->count() > 0) s.iso = iso;
   s.grid = grid;
   s.resolution = resolution;
+  s.smoothing = smoothing;
   s.degree = degree;
   if (!raw_size.empty()) s.raw.size = {raw_size[0], raw_size[1], raw_size[2]};
   s.raw.type = raw_type;

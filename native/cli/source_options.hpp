@@ -19,6 +19,7 @@ struct SourceOptions {
   std::string interior;               // "", "below", "above"
   std::string grid;
   int resolution = 128;
+  int smoothing = -1;  // -1: the source's default
   int degree = 5;
   std::vector<int> raw_size;
   std::string raw_type;

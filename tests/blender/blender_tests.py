@@ -100,9 +100,6 @@ class AddonTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.ridges = install_addon()
-        # Facets of the test meshes stay below a voxel of the distance field, so the distance
-        # field is smooth and the ellipsoid's closed form applies.
-        bpy.context.scene.ridges.resolution = 64
         from ridges import bindings, result, scene_result, sources, styles
         cls.bindings, cls.result, cls.scene_result = bindings, result, scene_result
         cls.sources, cls.styles = sources, styles

@@ -92,6 +92,7 @@ typedef struct ridges_params {
   double flat_curvature; /* < 0: the source's suggestion (0.5 for meshes, 0 otherwise) */
   int threads;           /* 0: all cores */
   int surface_mesh;      /* non-zero: also mesh the isosurface */
+  int smoothing;         /* meshes: Gaussian passes on the distance field (-1: automatic) */
 } ridges_params;
 
 RIDGES_API void ridges_params_init(ridges_params* params);

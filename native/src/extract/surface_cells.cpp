@@ -45,6 +45,7 @@ SurfaceCells find_surface_cells(const Surface& s, const std::atomic<bool>* cance
       std::vector<double> block(block_size);
       const std::size_t begin = layer * chunk, end = std::min(candidates->size(), begin + chunk);
       for (std::size_t i = begin; i < end; ++i) {
+        if (i % 1024 == 0) check_cancel(cancel);
         const Index3& c = (*candidates)[i];
         if (c[0] < 0 || c[1] < 0 || c[2] < 0 || c[0] >= n[0] || c[1] >= n[1] || c[2] >= n[2])
           continue;

@@ -2,6 +2,7 @@
 // or a polynomial on a box) into a Surface, choosing the reader by file type.
 #pragma once
 
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,8 +30,13 @@ struct SourceSpec {
   std::optional<Interior> interior;  // unset: the source's default (DESIGN.md section 1)
   std::string grid;                  // VDB grid name (default: the first scalar grid)
   int resolution = 128;              // meshes and point clouds: voxels along the longest side
-  int degree = 5;                    // B-spline degree of grid sources
-  RawSpec raw;                       // for .raw files
+  int smoothing = -1;  // meshes and point clouds: Gaussian passes on the distance field
+                       // (-1: automatic, 1 for meshes, 2 for point clouds; 0: none)
+  int degree = 5;      // B-spline degree of grid sources
+  RawSpec raw;         // for .raw files
+  // Set from another thread to stop long conversions (mesh and point distance fields);
+  // loading then throws ridges::Cancelled.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct LoadedSource {

@@ -3,12 +3,15 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <openvdb/openvdb.h>
+#include <openvdb/tools/Filter.h>
 #include <openvdb/tools/LevelSetUtil.h>
 #include <openvdb/tools/MeshToVolume.h>
 #include <openvdb/tools/ParticlesToLevelSet.h>
 #include <unistd.h>
 
+#include <array>
 #include <assimp/Importer.hpp>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +22,7 @@
 
 #include "mesh_grids.hpp"
 #include "ridges/error.hpp"
+#include "ridges/extract/cancel.hpp"
 #include "vdb_field.hpp"
 #include "vdb_files.hpp"
 
@@ -62,20 +66,24 @@ TriangleMesh read_mesh_file(const std::string& path) {
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (!scene) throw Error(path + ": cannot read mesh (" + importer.GetErrorString() + ")");
+  // Readers split a vertex wherever its normal or texture coordinate differs (UV seams, hard
+  // edges), and files may hold several meshes: vertices at the same position are welded, or a
+  // closed surface would read as open and lose its inside.
   TriangleMesh mesh;
+  std::map<std::array<float, 3>, std::int32_t> index_of;
   for (unsigned mi = 0; mi < scene->mNumMeshes; ++mi) {
     const aiMesh* m = scene->mMeshes[mi];
-    const std::int32_t base = static_cast<std::int32_t>(mesh.xyz.size() / 3);
+    std::vector<std::int32_t> welded(m->mNumVertices);
     for (unsigned v = 0; v < m->mNumVertices; ++v) {
-      mesh.xyz.push_back(m->mVertices[v].x);
-      mesh.xyz.push_back(m->mVertices[v].y);
-      mesh.xyz.push_back(m->mVertices[v].z);
+      const std::array<float, 3> p{m->mVertices[v].x, m->mVertices[v].y, m->mVertices[v].z};
+      const auto [it, added] = index_of.emplace(p, static_cast<std::int32_t>(mesh.xyz.size() / 3));
+      if (added) mesh.xyz.insert(mesh.xyz.end(), p.begin(), p.end());
+      welded[v] = it->second;
     }
     for (unsigned f = 0; f < m->mNumFaces; ++f) {
       const aiFace& face = m->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines
-      for (int k = 0; k < 3; ++k)
-        mesh.faces.push_back(base + static_cast<std::int32_t>(face.mIndices[k]));
+      for (int k = 0; k < 3; ++k) mesh.faces.push_back(welded[face.mIndices[k]]);
     }
   }
   return mesh;
@@ -105,6 +113,38 @@ std::vector<Vec3> read_point_file(const std::string& path) {
   for (std::size_t i = 0; i + 2 < m.xyz.size(); i += 3)
     points.push_back({m.xyz[i], m.xyz[i + 1], m.xyz[i + 2]});
   return points;
+}
+
+// Distance fields of triangles and sphere unions have creases at voxel scale (facet edges,
+// sphere seams) that the B-spline keeps as curvature noise: hundreds of spurious ridges and
+// umbilics. A few Gaussian passes of one voxel remove them; the surface moves by well under a
+// voxel (measured on a meshed ellipsoid: ridges 5834 -> 88, umbilics within 0.006).
+static int smoothing_passes(const SourceSpec& spec, int automatic) {
+  if (spec.smoothing > 20) throw Error("smoothing must be at most 20 passes");
+  return spec.smoothing < 0 ? automatic : spec.smoothing;
+}
+
+// OpenVDB's long operations ask an interrupter; this one answers from the user's cancel flag.
+// An interrupted operation returns a partial grid, so callers check_cancel right after.
+class CancelInterrupter : public openvdb::util::NullInterrupter {
+ public:
+  explicit CancelInterrupter(const std::atomic<bool>* cancel) : cancel_(cancel) {}
+  bool wasInterrupted(int = -1) override { return cancel_ && cancel_->load(); }
+
+ private:
+  const std::atomic<bool>* cancel_;
+};
+
+static void smooth_level_set(openvdb::FloatGrid& grid, int passes, int width,
+                             CancelInterrupter& stop, const std::atomic<bool>* cancel) {
+  if (passes == 0) return;
+  // A plain Gaussian (no renormalisation): near the surface the filtered distance stays a
+  // distance to first order, and OpenVDB's level-set tracker would not stop when cancelled.
+  openvdb::tools::Filter<openvdb::FloatGrid> filter(grid, &stop);
+  for (int i = 0; i < passes; ++i) {
+    filter.gaussian(width);
+    check_cancel(cancel);
+  }
 }
 
 MeshGrid mesh_level_set(const TriangleMesh& mesh, const SourceSpec& spec) {
@@ -158,23 +198,49 @@ MeshGrid mesh_level_set(const TriangleMesh& mesh, const SourceSpec& spec) {
   const double longest = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
   if (!(longest > 0)) throw Error("the mesh is flat in every direction");
   const double voxel = longest / spec.resolution;
-  const float half_width = static_cast<float>(spec.degree + 3);
+  // Facets much larger than a voxel are geometry to the distance field: their creases would come
+  // out as a grid of ridges. The smoothing then spans half the median edge (up to 4 voxels),
+  // and the narrow band widens so the filter never reaches its edge.
+  std::vector<double> lengths;
+  lengths.reserve(edges.size());
+  for (const auto& [e, count] : edges)
+    lengths.push_back((points[e.first] - points[e.second]).length());
+  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+  const double median_edge = lengths[lengths.size() / 2];
+  const int width = std::clamp(static_cast<int>(std::lround(0.5 * median_edge / voxel)), 1, 4);
+  const float half_width = static_cast<float>(spec.degree + 3 + 4 * (width - 1));
   check_memory(area, voxel, 2 * half_width, "mesh");
 
   MeshGrid out;
+  CancelInterrupter stop(spec.cancel);
   const openvdb::math::Transform::Ptr xform =
       openvdb::math::Transform::createLinearTransform(voxel);
   if (closed_manifold || getenv("RIDGES_FORCE_SIGNED")) {
-    out.grid =
-        openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(*xform, points, triangles, half_width);
+    out.grid = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(stop, *xform, points, triangles,
+                                                                  half_width);
+    check_cancel(spec.cancel);
     out.iso = 0.0;
+    const int passes = smoothing_passes(spec, 1);
+    smooth_level_set(*out.grid, passes, width, stop, spec.cancel);
+    if (passes > 0 && width > 1)
+      out.notices.push_back("the mesh's edges (median " + std::to_string(median_edge) +
+                            ") are longer than a voxel (" + std::to_string(voxel) +
+                            "): smoothed over " + std::to_string(width) + " voxels");
   } else {
     out.grid = openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(
-        *xform, points, triangles, std::vector<openvdb::Vec4I>(), 2 * half_width);
-    out.iso = voxel;
+        stop, *xform, points, triangles, std::vector<openvdb::Vec4I>(), 2 * half_width);
+    // Smoothing raises the field's minimum along the mesh; the isovalue keeps clear of it.
+    const int passes = smoothing_passes(spec, 1);
+    check_cancel(spec.cancel);
+    openvdb::tools::Filter<openvdb::FloatGrid> filter(*out.grid, &stop);
+    for (int i = 0; i < passes; ++i) {
+      filter.gaussian(1);
+      check_cancel(spec.cancel);
+    }
+    out.iso = voxel * (1 + passes);
     out.notices.push_back(
         "the mesh is open or not manifold: using the unsigned distance, isovalue " +
-        std::to_string(voxel) + " (one voxel): ridges lie on a thin shell around it");
+        std::to_string(out.iso) + ": ridges lie on a thin shell around it");
   }
   if (degenerate)
     out.notices.push_back(std::to_string(degenerate) + " degenerate triangles were ignored");
@@ -275,9 +341,12 @@ MeshGrid points_level_set(const std::vector<Vec3>& pts, const SourceSpec& spec) 
   check_memory(shell_area, voxel, 2 * half_width, "point cloud");
   for (const Vec3& p : pts) list.p.emplace_back(p.x, p.y, p.z);
   openvdb::FloatGrid::Ptr grid = openvdb::createLevelSet<openvdb::FloatGrid>(voxel, half_width);
-  openvdb::tools::ParticlesToLevelSet<openvdb::FloatGrid> raster(*grid);
+  CancelInterrupter stop(spec.cancel);
+  openvdb::tools::ParticlesToLevelSet<openvdb::FloatGrid> raster(*grid, &stop);
   raster.rasterizeSpheres(list);
   raster.finalize(true);
+  check_cancel(spec.cancel);
+  smooth_level_set(*grid, smoothing_passes(spec, 2), 1, stop, spec.cancel);
   MeshGrid out;
   out.grid = grid;
   out.iso = 0.0;
