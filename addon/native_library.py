@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Finds and loads libridges.so with ctypes: RIDGES_LIBRARY, else the copy next to the add-on."""
+"""Finds and loads libridges.so with ctypes: RIDGES_LIBRARY, else the copy next to the add-on,
+else (in a source checkout) build/lib."""
 import ctypes
 import os
 
@@ -15,7 +16,12 @@ def candidate_paths():
     env = os.environ.get("RIDGES_LIBRARY")
     if env:
         yield env
-    yield os.path.join(os.path.dirname(os.path.abspath(__file__)), LIBRARY_NAME)
+    here = os.path.dirname(os.path.abspath(__file__))
+    yield os.path.join(here, LIBRARY_NAME)
+    # A source checkout (addon/ beside build/), for running from the repository.
+    checkout_build = os.path.join(os.path.dirname(here), "build", "lib", LIBRARY_NAME)
+    if os.path.basename(here) == "addon" and os.path.isfile(checkout_build):
+        yield checkout_build
 
 
 def load():

@@ -3,6 +3,7 @@
 cancels); from scripts and in background mode it blocks. Errors are reported and leave the scene
 as it was: the result is added only once the job has finished."""
 import bpy
+from bpy.props import FloatVectorProperty, StringProperty
 
 from . import bindings, native_library, scene_result, sources
 
@@ -31,12 +32,30 @@ class RIDGES_OT_extract(bpy.types.Operator):
     bl_label = "Extract Ridges"
     bl_options = {"REGISTER", "UNDO"}
 
+    # Sources other than the active object, for scripts and batch renders (not saved).
+    filepath: StringProperty(
+        name="File", subtype="FILE_PATH", options={"SKIP_SAVE"},
+        description="Extract from this file (mesh, VDB, NRRD, NIfTI, points) instead of the "
+                    "active object")
+    polynomial: StringProperty(
+        name="Polynomial", options={"SKIP_SAVE"},
+        description="Extract from polynomial(x, y, z) = iso on `box` instead of the active object")
+    box: FloatVectorProperty(name="Box", size=6, default=(-1, 1, -1, 1, -1, 1),
+                             options={"SKIP_SAVE"}, description="xmin xmax ymin ymax zmin zmax")
+    json_path: StringProperty(name="JSON", subtype="FILE_PATH", options={"SKIP_SAVE"},
+                              description="Also write the result as JSON to this file")
+
     _started = None
     _timer = None
 
     def _start(self, context):
         try:
-            self._started = sources.start(context, context.active_object, context.scene.ridges)
+            settings = context.scene.ridges
+            if self.filepath or self.polynomial:
+                self._started = sources.start_external(settings, self.filepath, self.polynomial,
+                                                       tuple(self.box))
+            else:
+                self._started = sources.start(context, context.active_object, settings)
             return True
         except (bindings.RidgesError, native_library.LibraryError, ValueError) as e:
             self.report({"ERROR"}, str(e))
@@ -55,6 +74,8 @@ class RIDGES_OT_extract(bpy.types.Operator):
                 self.report({"ERROR"}, f"Ridges: {job.error()}")
                 return {"CANCELLED"}
             result = job.fetch()
+            if self.json_path:
+                job.write_json(bpy.path.abspath(self.json_path))
             _add_result(context, started, result)
             for notice in result.notices:
                 self.report({"INFO"}, "Ridges: " + notice)

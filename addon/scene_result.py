@@ -186,9 +186,17 @@ def build(scene, source_name, result, filters=Filters(), thickness=styles.DEFAUL
 
         if len(result.surface_vertices):
             surf = _new(bpy.data.meshes, f"{source_name} isosurface", created)
-            surf.from_pydata(result.surface_vertices.tolist(), [],
-                             result.surface_triangles.tolist())
-            surf.update()
+            surf.vertices.add(len(result.surface_vertices))
+            surf.vertices.foreach_set("co", result.surface_vertices.ravel())
+            n = len(result.surface_triangles)
+            surf.loops.add(3 * n)
+            surf.loops.foreach_set("vertex_index", result.surface_triangles.ravel())
+            surf.polygons.add(n)
+            surf.polygons.foreach_set("loop_start", np.arange(0, 3 * n, 3, dtype=np.int32))
+            surf.polygons.foreach_set("loop_total", np.full(n, 3, dtype=np.int32))
+            surf.polygons.foreach_set("use_smooth", np.ones(n, dtype=bool))
+            surf.update(calc_edges=True)
+            surf.validate()
             mat, new = material("surface")
             if new:
                 created.append(mat)

@@ -85,6 +85,21 @@ def choose_grid(volume, wanted):
     raise RidgesError(f"volume '{volume.name}' has no scalar grid; it has {names}")
 
 
+def start_external(settings, filepath="", polynomial="", box=None):
+    """A job on a file any front end reads (mesh, VDB, NRRD, NIfTI, points, .rbs) or on a
+    polynomial on a box, not on a Blender object: for batch renders and scripts."""
+    params = make_params(**settings.params())
+    if polynomial:
+        if box is None or len(box) != 6:
+            raise RidgesError("a polynomial needs a box: xmin xmax ymin ymax zmin zmax")
+        return StartedJob(Job.start_polynomial(polynomial, box, params), "polynomial")
+    path = bpy.path.abspath(filepath)
+    if not os.path.isfile(path):
+        raise RidgesError(f"file not found: {path}")
+    name = os.path.basename(path)
+    return StartedJob(Job.start_file(path, settings.grid, params), name)
+
+
 def start(context, obj, settings):
     """Starts the job for `obj` with the scene's settings; raises RidgesError for objects it
     cannot take (nothing in the scene changes)."""

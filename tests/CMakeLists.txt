@@ -43,10 +43,16 @@ if(NOT RIDGES_SANITIZE)
     add_test(NAME blender_addon
       COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender_tests.py
         ${BLENDER_EXECUTABLE} ${RIDGES_ADDON_ZIP} $<TARGET_FILE:ridges_cli>)
+    add_test(NAME blender_batch
+      COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_batch.py
+        ${BLENDER_EXECUTABLE} ${RIDGES_ADDON_ZIP})
   else()
     add_test(NAME blender_addon COMMAND ${CMAKE_COMMAND} -E echo
       "blender not found: run scripts/setup.sh (Debian package blender)")
     set_tests_properties(blender_addon PROPERTIES WILL_FAIL ON)
   endif()
   set_tests_properties(blender_addon PROPERTIES TIMEOUT 1200 LABELS blender)
+  if(TEST blender_batch)
+    set_tests_properties(blender_batch PROPERTIES TIMEOUT 900 LABELS blender)
+  endif()
 endif()

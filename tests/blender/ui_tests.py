@@ -139,7 +139,15 @@ def screenshot(path):
     cube.scale = (1.3, 1.0, 0.8)
     bpy.ops.object.shade_smooth()
     activate(cube)
+    # Ridges lie on the smooth isosurface, a little inside the mesh's flat facets: show that
+    # surface (the Isosurface option) instead of the mesh.
+    settings = bpy.context.scene.ridges
+    settings.surface_mesh = True
+    settings.thickness = 0.002
     check(bpy.ops.ridges.extract() == {"FINISHED"}, "the rounded cube's ridges")
+    cube.hide_set(True)
+    surface = next(o for o in scene_result.source_collection(cube.name).objects
+                   if o.get("ridge_type") == "surface")
     space = area.spaces.active
     space.show_region_ui = True
     space.shading.type = "SOLID"
@@ -148,11 +156,13 @@ def screenshot(path):
     space.overlay.show_axis_x = space.overlay.show_axis_y = False
     space.overlay.show_relationship_lines = False
     space.overlay.show_outline_selected = False
+    activate(surface)
     with bpy.context.temp_override(window=window, area=area, region=region):
         bpy.ops.view3d.view_axis(type="FRONT")
         bpy.ops.view3d.view_orbit(angle=math.radians(30), type="ORBITLEFT")
         bpy.ops.view3d.view_orbit(angle=math.radians(25), type="ORBITUP")
         bpy.ops.view3d.view_selected()
+    surface.select_set(False)
     yield 0.5
     # The sidebar opens on its first tab; Ctrl+Wheel over the tabs cycles to "Ridges" (last).
     ui = next(r for r in area.regions if r.type == "UI")

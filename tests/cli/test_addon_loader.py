@@ -26,15 +26,23 @@ class LoaderTest(unittest.TestCase):
             module = load_module()
             paths = list(module.candidate_paths())
             self.assertEqual(paths[0], "/nonexistent/libridges.so")
-            if not os.path.isfile(paths[1]):
-                with self.assertRaises(module.LibraryError) as ctx:
-                    module.load()
-                self.assertIn("/nonexistent/libridges.so: not found", str(ctx.exception))
+            # Only the missing one: the error says where it looked and why.
+            module.candidate_paths = lambda: iter(paths[:1])
+            with self.assertRaises(module.LibraryError) as ctx:
+                module.load()
+            self.assertIn("/nonexistent/libridges.so: not found", str(ctx.exception))
         finally:
             if old is None:
                 del os.environ["RIDGES_LIBRARY"]
             else:
                 os.environ["RIDGES_LIBRARY"] = old
+
+    def test_a_checkout_finds_its_build(self):
+        module = load_module()
+        build = os.path.realpath(os.path.join(os.path.dirname(ADDON), "..", "build", "lib",
+                                              "libridges.so"))
+        if os.path.isfile(build):
+            self.assertIn(build, [os.path.realpath(p) for p in module.candidate_paths()])
 
     def test_manifest_is_valid_for_blender_extensions(self):
         import tomllib
