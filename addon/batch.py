@@ -144,7 +144,7 @@ def stage(bpy, scene, args, collection):
     half_fov = math.atan(cam_data.sensor_width / (2 * cam_data.lens))
     if aspect < 1:
         half_fov = math.atan(math.tan(half_fov) * aspect)
-    distance = 1.1 * radius / math.sin(half_fov)
+    distance = 1.0 * radius / math.sin(half_fov)
     cam_data.clip_start, cam_data.clip_end = distance / 100, distance * 4
 
     def place(azimuth, elevation):
@@ -153,8 +153,8 @@ def stage(bpy, scene, args, collection):
         cam.location = centre + distance * direction
         cam.rotation_euler = (-direction).to_track_quat("-Z", "Y").to_euler()
 
-    for name, energy, rot in (("key", 3.0, (50, 10, 30)), ("fill", 1.0, (60, -20, -120)),
-                              ("rim", 1.5, (-40, 0, 180))):
+    for name, energy, rot in (("key", 2.0, (50, 10, 30)), ("fill", 0.5, (60, -20, -120)),
+                              ("rim", 0.8, (-40, 0, 180))):
         light = bpy.data.lights.new("Ridges " + name, "SUN")
         light.energy = energy
         obj = bpy.data.objects.new("Ridges " + name, light)
@@ -166,7 +166,7 @@ def stage(bpy, scene, args, collection):
     bg = world.node_tree.nodes.get("Background")
     if bg is not None:
         bg.inputs["Color"].default_value = (0.9, 0.9, 0.92, 1)
-        bg.inputs["Strength"].default_value = 0.6
+        bg.inputs["Strength"].default_value = 0.3
     scene.world = world
     return place
 

@@ -99,6 +99,18 @@ class BatchTest(unittest.TestCase):
                 z.extractall(tmp)
             self.check_picture(os.path.join(tmp, "ridges", "batch.py"))
 
+    def test_turntable_writes_numbered_frames(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "turn.png")
+            r = run_batch(os.path.join(ROOT, "addon", "batch.py"),
+                          ELLIPSOID + ["--out", out, "--width", "64", "--height", "48",
+                                       "--turntable", "3"])
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            frames = [os.path.join(tmp, f"turn_{i:04d}.png") for i in (1, 2, 3)]
+            pictures = [read_png(f) for f in frames]
+            self.assertTrue(all(p[:2] == (64, 48) for p in pictures))
+            self.assertNotEqual(pictures[0][2], pictures[1][2], "the camera did not move")
+
     def test_bad_input_exits_non_zero(self):
         script = os.path.join(ROOT, "addon", "batch.py")
         with tempfile.TemporaryDirectory() as tmp:
