@@ -162,11 +162,5 @@ class RIDGES_OT_remove(bpy.types.Operator):
 classes = (RIDGES_OT_extract, RIDGES_OT_remove)
 
 
-def register():
-    for c in classes:
-        bpy.utils.register_class(c)
-
-
-def unregister():
-    for c in reversed(classes):
-        bpy.utils.unregister_class(c)
+# Blender's own helper registers them in order and unregisters them in reverse.
+register, unregister = bpy.utils.register_classes_factory(classes)

@@ -7,12 +7,16 @@ from . import operators, scene_result
 from .result import CLASSES
 
 
-class RIDGES_PT_extract(bpy.types.Panel):
-    bl_label = "Ridges"
-    bl_idname = "RIDGES_PT_extract"
+class SidebarPanel:
+    """Where every panel of the add-on lives: View3D > Sidebar > Ridges."""
     bl_space_type = "VIEW_3D"
     bl_region_type = "UI"
     bl_category = "Ridges"
+
+
+class RIDGES_PT_extract(SidebarPanel, bpy.types.Panel):
+    bl_label = "Ridges"
+    bl_idname = "RIDGES_PT_extract"
 
     def draw(self, context):
         layout = self.layout
@@ -39,12 +43,9 @@ class RIDGES_PT_extract(bpy.types.Panel):
             layout.operator("ridges.remove", icon="X")
 
 
-class RIDGES_PT_display(bpy.types.Panel):
+class RIDGES_PT_display(SidebarPanel, bpy.types.Panel):
     bl_label = "Display"
     bl_parent_id = "RIDGES_PT_extract"
-    bl_space_type = "VIEW_3D"
-    bl_region_type = "UI"
-    bl_category = "Ridges"
 
     def draw(self, context):
         layout = self.layout
@@ -64,12 +65,9 @@ class RIDGES_PT_display(bpy.types.Panel):
         layout.prop(s, "show_umbilics")
 
 
-class RIDGES_PT_advanced(bpy.types.Panel):
+class RIDGES_PT_advanced(SidebarPanel, bpy.types.Panel):
     bl_label = "Advanced"
     bl_parent_id = "RIDGES_PT_extract"
-    bl_space_type = "VIEW_3D"
-    bl_region_type = "UI"
-    bl_category = "Ridges"
     bl_options = {"DEFAULT_CLOSED"}
 
     def draw(self, context):
@@ -89,11 +87,5 @@ class RIDGES_PT_advanced(bpy.types.Panel):
 classes = (RIDGES_PT_extract, RIDGES_PT_display, RIDGES_PT_advanced)
 
 
-def register():
-    for c in classes:
-        bpy.utils.register_class(c)
-
-
-def unregister():
-    for c in reversed(classes):
-        bpy.utils.unregister_class(c)
+# Blender's own helper registers them in order and unregisters them in reverse.
+register, unregister = bpy.utils.register_classes_factory(classes)
