@@ -66,10 +66,13 @@ double smallest_knot_span(const BSplineField& f) {
 // Umbilics found from several loops are the same point: merge those closer than `radius`.
 std::vector<Vec3> merge_points(const std::vector<Vec3>& points, double radius) {
   std::vector<Vec3> out;
+  PointGrid kept(radius);
   for (const Vec3& p : points) {
     bool seen = false;
-    for (const Vec3& q : out) seen |= norm(p - q) < radius;
-    if (!seen) out.push_back(p);
+    kept.for_each_within(p, radius, [&](int, Vec3) { seen = true; });
+    if (seen) continue;
+    kept.add(p, static_cast<int>(out.size()));
+    out.push_back(p);
   }
   return out;
 }
@@ -184,6 +187,7 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   base.max_points = options.max_points_per_ridge;
   base.cancel = options.cancel;
   SegmentIndex empty(max_step);
+  const UmbilicSet umbilic_set(result.umbilics, umbilic_radius);
   // Where the ridges leave each umbilic (in parallel; kept in umbilic order).
   std::vector<std::vector<RaySeed>> rays_of(result.umbilics.size());
   tbb::parallel_for(std::size_t{0}, result.umbilics.size(), [&](std::size_t ui) {
@@ -193,7 +197,7 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
       if (!trace_curvature[ray.curvature == Curvature::Max ? 0 : 1]) continue;
       TraceSettings ts = base;
       ts.curvature = ray.curvature;
-      RidgeTracer probe(surface, ts, result.umbilics, empty);
+      RidgeTracer probe(surface, ts, umbilic_set, empty);
       std::optional<RidgeJet> r = probe.correct(ray.point, ray.orient);
       if (r && norm(r->position - ray.point) < 0.3 * umbilic_radius)
         rays_of[ui].push_back({ray.curvature, *r, normalized(r->position - u.position), ui});
@@ -226,13 +230,13 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
     TraceSettings ts = base;
     ts.curvature = curvature;
     SegmentIndex index(max_step);
-    RidgeTracer tracer(surface, ts, result.umbilics, index);
+    RidgeTracer tracer(surface, ts, umbilic_set, index);
     const double drop_radius = 0.1 * max_step;
     // Seeds within an umbilic's snapping radius belong to the ridges traced out of it.
     auto near_umbilic = [&](Vec3 p) {
-      for (const Umbilic& u : result.umbilics)
-        if (norm(p - u.position) < umbilic_radius) return true;
-      return false;
+      bool near = false;
+      umbilic_set.for_each_within(p, umbilic_radius, [&](const Umbilic&) { near = true; });
+      return near;
     };
     auto keep = [&](Ridge&& r) {
       index.add_polyline(r.points, static_cast<int>(traced[c].size()));

@@ -7,8 +7,14 @@
 
 namespace ridges {
 
+UmbilicSet::UmbilicSet(const std::vector<Umbilic>& umbilics, double radius)
+    : umbilics_(umbilics), grid_(radius) {
+  for (std::size_t i = 0; i < umbilics.size(); ++i)
+    grid_.add(umbilics[i].position, static_cast<int>(i));
+}
+
 RidgeTracer::RidgeTracer(const Surface& s, const TraceSettings& settings,
-                         const std::vector<Umbilic>& umbilics, const SegmentIndex& traced)
+                         const UmbilicSet& umbilics, const SegmentIndex& traced)
     : s_(s), o_(settings), umbilics_(umbilics), traced_(traced), domain_(s.field->domain()) {}
 
 std::optional<RidgeJet> RidgeTracer::correct(Vec3 start, Vec3 orient) const {
@@ -117,23 +123,26 @@ RidgeTracer::Half RidgeTracer::trace_half(const RidgeJet& start, Vec3 direction,
 
     // An umbilic ahead ends the ridge there: one that the ridge heads into (its tangent line
     // passes close by), not one it merely passes.
-    for (const Umbilic& u : umbilics_) {
-      if (&u == from && travelled < 2 * o_.umbilic_radius) continue;
+    // Of several, the first in the list (umbilics live in one vector), as a scan would find.
+    const Umbilic* reached = nullptr;
+    umbilics_.for_each_within(next.position, o_.umbilic_radius, [&](const Umbilic& u) {
+      if ((reached && reached < &u) || (&u == from && travelled < 2 * o_.umbilic_radius)) return;
       const Vec3 to_u = u.position - next.position;
       const double d = norm(to_u);
-      if (d >= o_.umbilic_radius) continue;
       const double along = dot(to_u, next_tangent);
       const double miss = norm(to_u - along * next_tangent);
-      if ((along > 0 && miss < 0.5 * o_.umbilic_radius) || d < 0.3 * o_.umbilic_radius) {
-        RidgeJet at = next;
-        at.position = u.position;
-        at.k = at.k_other = u.k;
-        at.phi = 0;
-        half.points.push_back(at);
-        half.end = EndReason::Umbilic;
-        half.umbilic = &u;
-        return half;
-      }
+      if ((along > 0 && miss < 0.5 * o_.umbilic_radius) || d < 0.3 * o_.umbilic_radius)
+        reached = &u;
+    });
+    if (reached) {
+      RidgeJet at = next;
+      at.position = reached->position;
+      at.k = at.k_other = reached->k;
+      at.phi = 0;
+      half.points.push_back(at);
+      half.end = EndReason::Umbilic;
+      half.umbilic = reached;
+      return half;
     }
     // k1 = k2 away from any known umbilic: the ridge is not defined here.
     const double scale = std::abs(next.k) + std::abs(next.k_other) + scale_floor;

@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "ridges/extract/point_grid.hpp"
 #include "ridges/extract/ridge_jet.hpp"
 #include "ridges/extract/segment_index.hpp"
 
@@ -26,9 +27,25 @@ struct TraceSettings {
   const std::atomic<bool>* cancel = nullptr;
 };
 
+// The umbilics a trace can end at, with a grid of their positions (cell = the snapping radius).
+class UmbilicSet {
+ public:
+  UmbilicSet(const std::vector<Umbilic>& umbilics, double radius);
+  const std::vector<Umbilic>& all() const { return umbilics_; }
+  // Calls f(umbilic) for each umbilic within `radius` (<= the set's radius) of p.
+  template <typename F>
+  void for_each_within(Vec3 p, double radius, F&& f) const {
+    grid_.for_each_within(p, radius, [&](int id, Vec3) { f(umbilics_[id]); });
+  }
+
+ private:
+  const std::vector<Umbilic>& umbilics_;
+  PointGrid grid_;
+};
+
 class RidgeTracer {
  public:
-  RidgeTracer(const Surface& s, const TraceSettings& settings, const std::vector<Umbilic>& umbilics,
+  RidgeTracer(const Surface& s, const TraceSettings& settings, const UmbilicSet& umbilics,
               const SegmentIndex& traced);
 
   // Newton on phi from a point near the ridge; empty if it does not converge nearby.
@@ -50,7 +67,7 @@ class RidgeTracer {
 
   const Surface& s_;
   TraceSettings o_;
-  const std::vector<Umbilic>& umbilics_;
+  const UmbilicSet& umbilics_;
   const SegmentIndex& traced_;
   Box domain_;
 };
