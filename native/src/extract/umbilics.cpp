@@ -44,16 +44,22 @@ std::vector<UmbilicRay> umbilic_rays(const Surface& s, Vec3 position, double rad
   // Circle points in the tangent plane, not projected: phi off the surface is that of the level
   // set through the point, close enough to locate the sign changes; the corrector then puts each
   // seed on the surface.
-  auto circle_point = [&](double theta) -> std::optional<Vec3> {
+  auto circle_point = [&](double theta) {
     return position + radius * (std::cos(theta) * e1 + std::sin(theta) * e2);
   };
+  // The circle's samples serve both curvatures: their jets are computed once.
+  const int samples = 90;
+  std::vector<std::optional<MongeJet>> sampled(samples);
+  for (int i = 0; i < samples; ++i) {
+    MongeJet m;
+    if (compute_monge_jet(s.field->evaluate(circle_point(2 * M_PI * i / samples), 4), s.interior,
+                          m))
+      sampled[i] = m;
+  }
   for (Curvature c : {Curvature::Max, Curvature::Min}) {
     const bool max = c == Curvature::Max;
-    // phi along the circle with t carried continuously; sample 0 is revisited at the end.
-    auto phi_at = [&](double theta, Vec3& t) -> std::optional<double> {
-      const std::optional<Vec3> p = circle_point(theta);
-      MongeJet m;
-      if (!p || !compute_monge_jet(s.field->evaluate(*p, 4), s.interior, m)) return std::nullopt;
+    // phi with t carried continuously from `t`, from a jet.
+    auto oriented_phi = [&](const MongeJet& m, Vec3& t) {
       Vec3 tn = max ? m.t1 : m.t2;
       double phi = max ? m.phi1 : m.phi2;
       if (dot(tn, t) < 0) {
@@ -63,27 +69,33 @@ std::vector<UmbilicRay> umbilic_rays(const Surface& s, Vec3 position, double rad
       t = tn;
       return phi;
     };
-    const int samples = 90;
-    Vec3 t = max ? m0.t1 : m0.t2;
-    {  // start with the direction found at the first sample
-      const std::optional<Vec3> p = circle_point(0);
+    auto phi_at = [&](double theta, Vec3& t) -> std::optional<double> {
       MongeJet m;
-      if (!p || !compute_monge_jet(s.field->evaluate(*p, 4), s.interior, m)) continue;
-      t = max ? m.t1 : m.t2;
-    }
-    Vec3 t_prev = t;
-    std::optional<double> prev = phi_at(0, t_prev);
-    if (!prev) continue;
+      if (!compute_monge_jet(s.field->evaluate(circle_point(theta), 4), s.interior, m))
+        return std::nullopt;
+      return oriented_phi(m, t);
+    };
+    // Sample i of the loop (i = samples revisits sample 0).
+    auto sample_phi = [&](int i, Vec3& t) -> std::optional<double> {
+      const std::optional<MongeJet>& m = sampled[i % samples];
+      if (!m) return std::nullopt;
+      return oriented_phi(*m, t);
+    };
+    if (!sampled[0]) continue;
+    // Start with the direction found at the first sample.
+    Vec3 t_prev = max ? sampled[0]->t1 : sampled[0]->t2;
+    std::optional<double> prev = sample_phi(0, t_prev);
     for (int i = 1; i <= samples && prev; ++i) {
       const double th0 = 2 * M_PI * (i - 1) / samples, th1 = 2 * M_PI * i / samples;
       Vec3 t_cur = t_prev;
-      const std::optional<double> cur = phi_at(th1, t_cur);
+      const std::optional<double> cur = sample_phi(i, t_cur);
       if (!cur) break;
       if ((*cur < 0) != (*prev < 0)) {
-        // Bisect in theta, carrying t from the bracket's start.
+        // Bisect in theta, carrying t from the bracket's start; the tracer's corrector then
+        // puts the seed on the ridge, so a bracket of 1/4096 of a sample step is plenty.
         double a = th0, b = th1, fa = *prev;
         Vec3 ta = t_prev;
-        for (int k = 0; k < 24; ++k) {
+        for (int k = 0; k < 12; ++k) {
           const double mid = 0.5 * (a + b);
           Vec3 tm = ta;
           const std::optional<double> fm = phi_at(mid, tm);
@@ -96,7 +108,7 @@ std::vector<UmbilicRay> umbilic_rays(const Surface& s, Vec3 position, double rad
             b = mid;
           }
         }
-        if (const std::optional<Vec3> p = circle_point(0.5 * (a + b))) out.push_back({c, *p, ta});
+        out.push_back({c, circle_point(0.5 * (a + b)), ta});
       }
       prev = cur;
       t_prev = t_cur;
