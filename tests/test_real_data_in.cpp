@@ -243,6 +243,27 @@ TEST(MeshSource, FinelyMeshedEllipsoidGivesFourUmbilicsNearTheClosedForm) {
   expect_ellipsoid_umbilics(r, 0.06);  // voxel 6/96 = 0.0625
 }
 
+// Facets larger than a voxel are creases to the distance field: unsmoothed they give a grid of
+// spurious ridges; the default smoothing removes most and keeps the umbilics within a voxel.
+TEST(MeshSource, SmoothingRemovesFacetRidgesAndKeepsTheUmbilics) {
+  const TriangleMesh mesh = ellipsoid_mesh(4);  // 5120 triangles, edges about 2 voxels
+  auto extract = [&](int smoothing) {
+    SourceSpec spec;
+    spec.resolution = 96;
+    spec.smoothing = smoothing;
+    const LoadedSource src = mesh_to_surface(mesh, spec);
+    ExtractionOptions o;
+    o.flat_curvature = src.flat_curvature;
+    ExtractionResult r = extract_ridges(src.surface, o);
+    to_world(r, src.world_from_field);
+    return r;
+  };
+  const ExtractionResult raw = extract(0), smoothed = extract(-1);
+  EXPECT_GT(raw.ridges.size(), 4 * smoothed.ridges.size())
+      << raw.ridges.size() << " unsmoothed, " << smoothed.ridges.size() << " smoothed";
+  expect_ellipsoid_umbilics(smoothed, 6.0 / 96);
+}
+
 TEST(VolumeFiles, NrrdToVdbRoundTripsToTheSameField) {
   TempDir tmp;
   // A smooth density on a 48 x 40 x 32 grid, spacing (0.5, 0.25, 1), as detached NRRD.
