@@ -39,6 +39,8 @@ def parse(argv):
     p.add_argument("--samples", type=int, default=64, help="Eevee and Cycles samples")
     p.add_argument("--view", type=float, nargs=2, metavar=("AZIMUTH", "ELEVATION"),
                    default=(35.0, 25.0), help="camera direction in degrees (default 35 25)")
+    p.add_argument("--up", default="z", choices=["x", "y", "z"],
+                   help="the model's up axis (meshes often use y; default z)")
     p.add_argument("--turntable", type=int, default=0, metavar="N",
                    help="render N frames around the vertical axis instead of one picture")
     # Extraction, as the panel's settings.
@@ -131,7 +133,7 @@ def bounds(objects):
 
 def stage(bpy, scene, args, collection):
     """Camera fitted to the result's bounding sphere, three lights, quiet surface material."""
-    from mathutils import Vector
+    from mathutils import Matrix, Vector
     centre, radius = bounds(collection.objects)
     centre = Vector(centre)
     cam_data = bpy.data.cameras.new("Ridges camera")
@@ -139,19 +141,32 @@ def stage(bpy, scene, args, collection):
     cam = bpy.data.objects.new("Ridges camera", cam_data)
     scene.collection.objects.link(cam)
     scene.camera = cam
-    # Distance at which the bounding sphere fits the narrower field of view, with a margin.
+    # Distance at which the bounding sphere fits the narrower field of view. The sensor width
+    # spans the longer side of the picture.
     aspect = args.width / args.height
     half_fov = math.atan(cam_data.sensor_width / (2 * cam_data.lens))
-    if aspect < 1:
-        half_fov = math.atan(math.tan(half_fov) * aspect)
-    distance = 1.0 * radius / math.sin(half_fov)
+    half_fov = math.atan(math.tan(half_fov) * min(aspect, 1 / aspect))
+    distance = 1.02 * radius / math.sin(half_fov)
     cam_data.clip_start, cam_data.clip_end = distance / 100, distance * 4
+
+    # Azimuth and elevation are taken about the model's up axis.
+    up = Vector({"x": (1, 0, 0), "y": (0, 1, 0), "z": (0, 0, 1)}[args.up])
+    ahead = Vector({"x": (0, 0, -1), "y": (0, 0, 1), "z": (0, -1, 0)}[args.up])
+    side = ahead.cross(up)
 
     def place(azimuth, elevation):
         a, e = math.radians(azimuth), math.radians(elevation)
-        direction = Vector((math.cos(e) * math.sin(a), -math.cos(e) * math.cos(a), math.sin(e)))
+        direction = (math.cos(e) * math.sin(a)) * -side + (math.cos(e) * math.cos(a)) * ahead \
+            + math.sin(e) * up
         cam.location = centre + distance * direction
-        cam.rotation_euler = (-direction).to_track_quat("-Z", "Y").to_euler()
+        forward = -direction
+        right = forward.cross(up).normalized()
+        cam_up = right.cross(forward)
+        cam.matrix_world = Matrix((
+            (right.x, cam_up.x, -forward.x, cam.location.x),
+            (right.y, cam_up.y, -forward.y, cam.location.y),
+            (right.z, cam_up.z, -forward.z, cam.location.z),
+            (0, 0, 0, 1)))
 
     for name, energy, rot in (("key", 2.0, (50, 10, 30)), ("fill", 0.5, (60, -20, -120)),
                               ("rim", 0.8, (-40, 0, 180))):
