@@ -8,7 +8,7 @@ packages=(
   libgtest-dev libgmock-dev googletest
   libcli11-dev nlohmann-json3-dev libtbb-dev
   libopenvdb-dev libboost-iostreams-dev libassimp-dev libnifti2-dev libteem-dev zlib1g-dev
-  blender python3-numpy xvfb xauth
+  blender python3-numpy xvfb xauth libgl1-mesa-dri libglx-mesa0 libegl-mesa0
 )
 
 missing=()
