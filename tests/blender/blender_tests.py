@@ -293,6 +293,39 @@ class AddonTest(unittest.TestCase):
         finally:
             s.grid = ""
 
+    def test_vdb_sequence_uses_the_current_frame(self):
+        tmp = os.environ["RIDGES_TMP"]
+        obj_path = os.path.join(tmp, "ellipsoid_seq.obj")
+        write_ellipsoid_obj(obj_path)
+        # Frame 2 is the ellipsoid grown by 1.5: its umbilics move out by that factor.
+        with open(obj_path) as f:
+            grown = "".join("v " + " ".join(repr(1.5 * float(x)) for x in line.split()[1:]) + "\n"
+                            if line.startswith("v ") else line for line in f)
+        grown_path = os.path.join(tmp, "ellipsoid_grown.obj")
+        with open(grown_path, "w") as f:
+            f.write(grown)
+        for frame, src in ((1, obj_path), (2, grown_path)):
+            r = subprocess.run([ARGS.cli, "convert", src,
+                                os.path.join(tmp, f"seq_{frame:04d}.vdb"), "--resolution", "64"],
+                               capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+        volume = bpy.data.volumes.new("SequenceVolume")
+        volume.filepath = os.path.join(tmp, "seq_0001.vdb")
+        volume.is_sequence = True
+        volume.frame_duration = 2
+        volume.frame_start = 1
+        obj = new_object("SequenceVolume", volume)
+        bpy.context.scene.frame_set(2)
+        try:
+            self.assertEqual(self.extract(obj), {"FINISHED"})
+        finally:
+            bpy.context.scene.frame_set(1)
+        _, typed = self.curves_of(obj.name)
+        got = [v.co for v in typed["umbilics"].data.vertices]
+        self.assertEqual(len(got), 4)
+        for p in got:
+            self.assertLess(min((p - 1.5 * w).length for w in umbilics_body()), 3 * A / 64)
+
     # -- cancelling ----------------------------------------------------------------------------
     def test_cancel(self):
         params = self.bindings.make_params(seed_spacing=0.002)
