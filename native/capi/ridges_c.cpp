@@ -86,7 +86,8 @@ ridges::RunRequest request_from(const ridges_params& p, ridges::SourceSpec spec)
   return r;
 }
 
-int start(ridges::RunRequest request, ridges_job** job);
+template <typename Build>
+int start_job(ridges_job** job, Build&& build);
 
 const ridges::RunResult& finished(const ridges_job* job);
 
@@ -99,8 +100,17 @@ struct ridges_job {
 
 namespace {
 
-int start(ridges::RunRequest request, ridges_job** job) {
-  return guarded([&] { *job = new ridges_job(std::move(request)); });
+// The start functions' common part: *job is NULL unless `build` fills a request from checked
+// arguments and the job starts.
+template <typename Build>
+int start_job(ridges_job** job, Build&& build) {
+  if (job) *job = nullptr;
+  return guarded([&] {
+    if (!job) throw ridges::Error("null argument");
+    ridges::RunRequest request;
+    build(request);
+    *job = new ridges_job(std::move(request));
+  });
 }
 
 const ridges::RunResult& finished(const ridges_job* job) {
@@ -199,10 +209,8 @@ void ridges_params_init(ridges_params* p) {
 int ridges_job_start_mesh(const float* xyz, size_t vertex_count, const int* triangles,
                           size_t triangle_count, const double* m, const ridges_params* params,
                           ridges_job** job) {
-  if (job) *job = nullptr;
-  ridges::RunRequest request;
-  const int status = guarded([&] {
-    if (!job || (vertex_count > 0 && !xyz) || (triangle_count > 0 && !triangles))
+  return start_job(job, [&](ridges::RunRequest& request) {
+    if ((vertex_count > 0 && !xyz) || (triangle_count > 0 && !triangles))
       throw ridges::Error("null argument");
     const ridges_params p = checked_params(params);
     request = request_from(p, spec_from(p));
@@ -218,15 +226,12 @@ int ridges_job_start_mesh(const float* xyz, size_t vertex_count, const int* tria
     mesh.faces.assign(triangles, triangles + 3 * triangle_count);
     request.mesh = std::move(mesh);
   });
-  return status == RIDGES_OK ? start(std::move(request), job) : status;
 }
 
 int ridges_job_start_file(const char* path, const char* grid, const ridges_params* params,
                           ridges_job** job) {
-  if (job) *job = nullptr;
-  ridges::RunRequest request;
-  const int status = guarded([&] {
-    if (!job || !path) throw ridges::Error("null argument");
+  return start_job(job, [&](ridges::RunRequest& request) {
+    if (!path) throw ridges::Error("null argument");
     if (!*path) throw ridges::Error("empty file path");
     const ridges_params p = checked_params(params);
     ridges::SourceSpec spec = spec_from(p);
@@ -234,22 +239,18 @@ int ridges_job_start_file(const char* path, const char* grid, const ridges_param
     if (grid) spec.grid = grid;
     request = request_from(p, std::move(spec));
   });
-  return status == RIDGES_OK ? start(std::move(request), job) : status;
 }
 
 int ridges_job_start_polynomial(const char* polynomial, const double box[6],
                                 const ridges_params* params, ridges_job** job) {
-  if (job) *job = nullptr;
-  ridges::RunRequest request;
-  const int status = guarded([&] {
-    if (!job || !polynomial || !box) throw ridges::Error("null argument");
+  return start_job(job, [&](ridges::RunRequest& request) {
+    if (!polynomial || !box) throw ridges::Error("null argument");
     const ridges_params p = checked_params(params);
     ridges::SourceSpec spec = spec_from(p);
     spec.polynomial = polynomial;
     spec.box = ridges::Box{{box[0], box[2], box[4]}, {box[1], box[3], box[5]}};
     request = request_from(p, std::move(spec));
   });
-  return status == RIDGES_OK ? start(std::move(request), job) : status;
 }
 
 int ridges_job_poll(const ridges_job* job, double* progress, char* stage, size_t stage_size) {

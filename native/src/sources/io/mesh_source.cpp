@@ -125,7 +125,8 @@ static int smoothing_passes(const SourceSpec& spec, int automatic) {
 }
 
 // OpenVDB's long operations ask an interrupter; this one answers from the user's cancel flag.
-// An interrupted operation returns a partial grid, so callers check_cancel right after.
+// An interrupted operation returns a partial grid; smooth_distance, which follows every
+// conversion, checks the flag first.
 class CancelInterrupter : public openvdb::util::NullInterrupter {
  public:
   explicit CancelInterrupter(const std::atomic<bool>* cancel) : cancel_(cancel) {}
@@ -135,8 +136,11 @@ class CancelInterrupter : public openvdb::util::NullInterrupter {
   const std::atomic<bool>* cancel_;
 };
 
-static void smooth_level_set(openvdb::FloatGrid& grid, int passes, int width,
-                             CancelInterrupter& stop, const std::atomic<bool>* cancel) {
+// Signed or unsigned distances alike. Checks the cancel flag first, since the conversion before
+// it returns a partial grid when interrupted.
+static void smooth_distance(openvdb::FloatGrid& grid, int passes, int width,
+                            CancelInterrupter& stop, const std::atomic<bool>* cancel) {
+  check_cancel(cancel);
   if (passes == 0) return;
   // A plain Gaussian (no renormalisation): near the surface the filtered distance stays a
   // distance to first order, and OpenVDB's level-set tracker would not stop when cancelled.
@@ -218,10 +222,9 @@ MeshGrid mesh_level_set(const TriangleMesh& mesh, const SourceSpec& spec) {
   if (closed_manifold || getenv("RIDGES_FORCE_SIGNED")) {
     out.grid = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(stop, *xform, points, triangles,
                                                                   half_width);
-    check_cancel(spec.cancel);
     out.iso = 0.0;
     const int passes = smoothing_passes(spec, 1);
-    smooth_level_set(*out.grid, passes, width, stop, spec.cancel);
+    smooth_distance(*out.grid, passes, width, stop, spec.cancel);
     if (passes > 0 && width > 1)
       out.notices.push_back("the mesh's edges (median " + std::to_string(median_edge) +
                             ") are longer than a voxel (" + std::to_string(voxel) +
@@ -231,12 +234,7 @@ MeshGrid mesh_level_set(const TriangleMesh& mesh, const SourceSpec& spec) {
         stop, *xform, points, triangles, std::vector<openvdb::Vec4I>(), 2 * half_width);
     // Smoothing raises the field's minimum along the mesh; the isovalue keeps clear of it.
     const int passes = smoothing_passes(spec, 1);
-    check_cancel(spec.cancel);
-    openvdb::tools::Filter<openvdb::FloatGrid> filter(*out.grid, &stop);
-    for (int i = 0; i < passes; ++i) {
-      filter.gaussian(1);
-      check_cancel(spec.cancel);
-    }
+    smooth_distance(*out.grid, passes, 1, stop, spec.cancel);
     out.iso = voxel * (1 + passes);
     out.notices.push_back(
         "the mesh is open or not manifold: using the unsigned distance, isovalue " +
@@ -345,8 +343,7 @@ MeshGrid points_level_set(const std::vector<Vec3>& pts, const SourceSpec& spec) 
   openvdb::tools::ParticlesToLevelSet<openvdb::FloatGrid> raster(*grid, &stop);
   raster.rasterizeSpheres(list);
   raster.finalize(true);
-  check_cancel(spec.cancel);
-  smooth_level_set(*grid, smoothing_passes(spec, 2), 1, stop, spec.cancel);
+  smooth_distance(*grid, smoothing_passes(spec, 2), 1, stop, spec.cancel);
   MeshGrid out;
   out.grid = grid;
   out.iso = 0.0;
