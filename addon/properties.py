@@ -15,12 +15,7 @@ def _redraw(self, context):
 
 def _show_umbilics(self, context):
     from . import scene_result
-    for c in bpy.data.collections:
-        if c.get(scene_result.SOURCE_KEY) is None:
-            continue
-        for obj in c.objects:
-            if obj.get(scene_result.TYPE_KEY) == "umbilics":
-                obj.hide_viewport = obj.hide_render = not self.show_umbilics
+    scene_result.show_umbilics(self.show_umbilics)
 
 
 def _type_toggle(ridge_type):

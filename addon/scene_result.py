@@ -75,10 +75,20 @@ def redraw(collection, filters, thickness):
     return True
 
 
+def result_collections():
+    return [c for c in bpy.data.collections if c.get(SOURCE_KEY) is not None]
+
+
 def redraw_all(filters, thickness):
-    for c in bpy.data.collections:
-        if c.get(SOURCE_KEY) is not None:
-            redraw(c, filters, thickness)
+    for c in result_collections():
+        redraw(c, filters, thickness)
+
+
+def show_umbilics(visible):
+    for c in result_collections():
+        for obj in c.objects:
+            if obj.get(TYPE_KEY) == "umbilics":
+                obj.hide_viewport = obj.hide_render = not visible
 
 
 def _umbilic_marker(name, radius, created):
