@@ -78,8 +78,8 @@ def library():
         "ridges_params_init": (None, [params_p]),
         "ridges_job_start_mesh": (ctypes.c_int, [_P, ctypes.c_size_t, _P, ctypes.c_size_t, _P,
                                                  params_p, job_pp]),
-        "ridges_job_start_file": (ctypes.c_int, [ctypes.c_char_p, ctypes.c_char_p, params_p,
-                                                 job_pp]),
+        "ridges_job_start_file": (ctypes.c_int, [ctypes.c_char_p, ctypes.c_char_p, _P,
+                                                 params_p, job_pp]),
         "ridges_job_start_polynomial": (ctypes.c_int, [ctypes.c_char_p,
                                                        ctypes.POINTER(ctypes.c_double), params_p,
                                                        job_pp]),
@@ -89,7 +89,11 @@ def library():
         "ridges_job_wait": (ctypes.c_int, [job_p]),
         "ridges_job_error": (ctypes.c_char_p, [job_p]),
         "ridges_job_counts": (ctypes.c_int, [job_p, ctypes.POINTER(Counts)]),
-        "ridges_job_domain": (ctypes.c_int, [job_p, ctypes.POINTER(ctypes.c_double)]),
+        "ridges_job_domain": (ctypes.c_int, [job_p, ctypes.POINTER(ctypes.c_double),
+                                             ctypes.POINTER(ctypes.c_double)]),
+        "ridges_setting_range": (ctypes.c_int, [ctypes.c_char_p, ctypes.POINTER(ctypes.c_double),
+                                                ctypes.POINTER(ctypes.c_double),
+                                                ctypes.POINTER(ctypes.c_int)]),
         "ridges_job_fetch": (ctypes.c_int, [job_p, ctypes.POINTER(Buffers)]),
         "ridges_job_notice": (ctypes.c_char_p, [job_p, ctypes.c_size_t]),
         "ridges_job_write_json": (ctypes.c_int, [job_p, ctypes.c_char_p]),
@@ -110,6 +114,20 @@ def _text(b):
 def _check(status):
     if status != 0:
         raise RidgesError(_text(library().ridges_last_error()))
+
+
+def _matrix(rows):
+    if rows is None:
+        return None
+    return np.ascontiguousarray(rows, dtype=np.float64).reshape(16)
+
+
+def setting_range(name):
+    """(lo, hi, open) of a numeric setting, from the library's one table (run/settings.hpp)."""
+    lo, hi, is_open = ctypes.c_double(), ctypes.c_double(), ctypes.c_int()
+    _check(library().ridges_setting_range(name.encode(), ctypes.byref(lo), ctypes.byref(hi),
+                                          ctypes.byref(is_open)))
+    return lo.value, hi.value, bool(is_open.value)
 
 
 def make_params(**values):
@@ -153,17 +171,19 @@ class Job:
         world_matrix: 4x4 (rows), the object's matrix_world; the result is in world space."""
         v = np.ascontiguousarray(vertices, dtype=np.float32).reshape(-1, 3)
         t = np.ascontiguousarray(triangles, dtype=np.int32).reshape(-1, 3)
-        m = None
-        if world_matrix is not None:
-            m = np.ascontiguousarray(world_matrix, dtype=np.float64).reshape(16)
+        m = _matrix(world_matrix)
         return cls._start("ridges_job_start_mesh", v.ctypes.data if v.size else None, len(v),
                           t.ctypes.data if t.size else None, len(t),
                           m.ctypes.data if m is not None else None,
                           ctypes.byref(params or make_params()))
 
     @classmethod
-    def start_file(cls, path, grid="", params=None):
+    def start_file(cls, path, grid="", params=None, world_matrix=None):
+        """world_matrix: 4x4 (rows) placing the file's world (a volume object's matrix_world);
+        the library moves the result by it."""
+        m = _matrix(world_matrix)
         return cls._start("ridges_job_start_file", str(path).encode(), (grid or "").encode(),
+                          m.ctypes.data if m is not None else None,
                           ctypes.byref(params or make_params()))
 
     @classmethod
@@ -200,8 +220,8 @@ class Job:
         handle = self._live()
         counts = Counts()
         _check(lib.ridges_job_counts(handle, ctypes.byref(counts)))
-        domain = (ctypes.c_double * 6)()
-        _check(lib.ridges_job_domain(handle, domain))
+        diagonal = ctypes.c_double()
+        _check(lib.ridges_job_domain(handle, None, ctypes.byref(diagonal)))
         n_p, n_r, n_u = counts.points, counts.ridges, counts.umbilics
         arrays = {
             "points": np.empty((n_p, 3), np.float64),
@@ -227,8 +247,7 @@ class Job:
         buffers = Buffers(**{name: arrays[name].ctypes.data for name in _BUFFER_FIELDS})
         _check(lib.ridges_job_fetch(handle, ctypes.byref(buffers)))
         notices = [_text(lib.ridges_job_notice(handle, i)) for i in range(counts.notices)]
-        lo, hi = np.array(domain[0::2]), np.array(domain[1::2])
-        return RidgeResult(diagonal=float(np.linalg.norm(hi - lo)), notices=notices, **arrays)
+        return RidgeResult(diagonal=diagonal.value, notices=notices, **arrays)
 
     def free(self):
         if self._handle is not None:

@@ -5,7 +5,7 @@ import ctypes
 import os
 
 LIBRARY_NAME = "libridges.so"
-ABI_VERSION = 2
+ABI_VERSION = 3
 
 
 class LibraryError(RuntimeError):

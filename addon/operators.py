@@ -14,8 +14,6 @@ running = {}
 
 
 def _add_result(context, started, result):
-    if started.object_matrix is not None:
-        result = result.transformed(started.object_matrix)
     s = context.scene.ridges
     return scene_result.build(context.scene, started.source_name, result, s.filters(),
                               s.thickness, s.show_umbilics)

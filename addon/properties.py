@@ -1,11 +1,26 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The add-on's settings, on the scene (scene.ridges): what to extract, and how the stored result
 is shown. Display settings redraw the curves at once, without extracting again."""
+import math
+
 import bpy
 from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, StringProperty
 
 from . import styles
 from .result import RIDGE_TYPES, Filters
+
+
+def _limits(name, integer=False):
+    """min/max of a numeric setting, from the library's one table (ridges_setting_range), so
+    the panel refuses what the library would. None when the library cannot load: the add-on
+    still enables, and Extract then says why it cannot run."""
+    try:
+        from . import bindings
+        lo, hi, _ = bindings.setting_range(name)
+    except Exception:
+        return {}
+    cast = int if integer else float
+    return {k: cast(v) for k, v in (("min", lo), ("max", hi)) if math.isfinite(v)}
 
 
 def _redraw(self, context):
@@ -31,7 +46,7 @@ class RidgesSettings(bpy.types.PropertyGroup):
                ("MAX", "Max", "Ridges of the larger curvature k1 only"),
                ("MIN", "Min", "Ridges of the smaller curvature k2 only")])
     resolution: IntProperty(
-        name="Resolution", default=128, min=16, max=1024,
+        name="Resolution", default=128, soft_min=16, soft_max=1024, **_limits("resolution", True),
         description="Meshes: voxels of the distance field along the longest side")
     use_iso: BoolProperty(name="Isovalue", default=False,
                           description="Use this isovalue instead of the source's default")
@@ -40,21 +55,22 @@ class RidgesSettings(bpy.types.PropertyGroup):
                                    "to half the largest value, level sets to 0)")
     grid: StringProperty(name="Grid", default="",
                          description="Volumes: the grid to use (empty: the first scalar grid)")
-    tolerance: FloatProperty(name="Tolerance", default=1e-6, min=1e-10, max=1e-2, precision=7,
+    tolerance: FloatProperty(name="Tolerance", default=1e-6, soft_min=1e-10, soft_max=1e-2,
+                             precision=7, **_limits("tolerance"),
                              description="Residual tolerance of every ridge point, as a "
                                          "fraction of the domain diagonal")
     use_flat_curvature: BoolProperty(
         name="Flat Curvature", default=False,
         description="Set the flatness threshold instead of the source's suggestion")
     flat_curvature: FloatProperty(
-        name="Flat Curvature", default=0.5, min=0.0, max=100.0,
+        name="Flat Curvature", default=0.5, soft_max=100.0, **_limits("flat_curvature"),
         description="Parts where |k1| and |k2| are below this (in units of 1 / diagonal) count "
                     "as flat and get no ridges")
     smoothing: IntProperty(
-        name="Smoothing", default=-1, min=-1, max=20,
+        name="Smoothing", default=-1, **_limits("smoothing", True),
         description="Meshes: Gaussian passes on the distance field against facet creases "
                     "(-1: automatic, one pass; 0: none)")
-    threads: IntProperty(name="Threads", default=0, min=0, max=256,
+    threads: IntProperty(name="Threads", default=0, soft_max=64, **_limits("threads", True),
                          description="Worker threads (0: all cores)")
     surface_mesh: BoolProperty(name="Isosurface", default=False,
                                description="Also add the surface the ridges lie on as a mesh")

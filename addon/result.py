@@ -43,18 +43,6 @@ class RidgeResult:
     def ridge_count(self):
         return len(self.offsets) - 1
 
-    def transformed(self, matrix):
-        """A copy moved by a 4x4 matrix (rows), for sources whose result is in object space."""
-        m = np.asarray(matrix, dtype=np.float64).reshape(4, 4)
-        out = RidgeResult(**{k: getattr(self, k) for k in self.__dataclass_fields__})
-
-        def move(p):
-            return (p @ m[:3, :3].T + m[:3, 3]).astype(p.dtype) if len(p) else p
-        out.points = move(self.points)
-        out.umbilic_position = move(self.umbilic_position)
-        out.surface_vertices = move(self.surface_vertices)
-        return out
-
 
 @dataclass
 class Filters:

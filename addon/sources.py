@@ -17,8 +17,6 @@ SCALAR_GRID_TYPES = {"FLOAT", "DOUBLE", "INT", "INT64", "BOOLEAN"}
 class StartedJob:
     job: Job
     source_name: str
-    # Volumes: the result is in the VDB's world; the object's matrix then places it.
-    object_matrix: object = None
     temporary_file: str = ""
 
     def cleanup(self):
@@ -117,10 +115,11 @@ def start(context, obj, settings):
         path, temporary = volume_file(volume)
         try:
             grid = choose_grid(volume, settings.grid)
-            job = Job.start_file(path, grid, params)
+            # The library places the VDB's world by the object's matrix.
+            job = Job.start_file(path, grid, params, matrix_rows(obj.matrix_world))
         except BaseException:
             if temporary:
                 os.remove(temporary)
             raise
-        return StartedJob(job, obj.name, matrix_rows(obj.matrix_world), temporary)
+        return StartedJob(job, obj.name, temporary)
     raise RidgesError(f"'{obj.name}' is a {obj.type.lower()} object: select a mesh or a volume")

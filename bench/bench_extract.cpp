@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "ridges/extract/extract_ridges.hpp"
-#include "ridges/sources/polynomial_field.hpp"
+#include "ridges/field/polynomial_field.hpp"
 
 using namespace ridges;
 

@@ -8,9 +8,9 @@
 #include <random>
 #include <vector>
 
-#include "ridges/monge_jet.hpp"
-#include "ridges/sources/dense_grid.hpp"
-#include "ridges/surface_projection.hpp"
+#include "ridges/field/dense_grid.hpp"
+#include "ridges/surface/monge_jet.hpp"
+#include "ridges/surface/surface_projection.hpp"
 
 using namespace ridges;
 using Clock = std::chrono::steady_clock;

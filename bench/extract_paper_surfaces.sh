@@ -16,7 +16,7 @@ with tempfile.TemporaryDirectory() as tmp:
         times = []
         for _ in range(runs):
             t0 = time.perf_counter()
-            subprocess.run(["build/bin/ridges", "extract", *args, "-o", os.path.join(tmp, "r.json")],
+            subprocess.run([os.environ.get("RIDGES_CLI") or "build/bin/ridges", "extract", *args, "-o", os.path.join(tmp, "r.json")],
                            check=True, capture_output=True)
             times.append(time.perf_counter() - t0)
         print(f"{name:13s} whole process: median {statistics.median(times):.3f} s "

@@ -2,13 +2,14 @@
 """Real-data benchmark: runs `ridges extract` on the shared scans and meshes and prints, per input,
 the retained cell fraction, seeds, ridges, umbilics, per-stage seconds, wall time and peak memory.
 
-Usage (after the build): python3 bench/real_data.py [NAME ...]   (default: all; needs ../shared/data)
+Usage (after the build): python3 bench/real_data.py [NAME ...]   (default: all; needs ../shared/data;
+RIDGES_CLI=path picks another build of the tool, e.g. to compare two commits)
 """
 import os, subprocess, sys, tempfile, time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DATA = os.path.join(ROOT, "..", "shared", "data")
-CLI = os.path.join(ROOT, "build", "bin", "ridges")
+CLI = os.environ.get("RIDGES_CLI") or os.path.join(ROOT, "build", "bin", "ridges")
 CASES = {
     "ct-head": ["volumes/cranium_ct_int16_256x256x108.nhdr", "--iso", "400"],
     "walnut": ["volumes/walnut.nhdr", "--iso", "4000"],

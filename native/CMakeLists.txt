@@ -1,54 +1,90 @@
-# ridges_core: the C++ API (static, position independent), used by the CLI, the tests and the
-# shared library. libridges.so exports only the C ABI of include/ridges/ridges.h.
-add_library(ridges_core STATIC
-  src/box.cpp
-  src/similarity.cpp
-  src/knot_vector.cpp
-  src/coefficient_source.cpp
-  src/bspline_field.cpp
-  src/polynomial.cpp
-  src/monge_jet.cpp
-  src/surface_projection.cpp
-  src/sources/polynomial_field.cpp
-  src/sources/dense_grid.cpp
-  src/sources/bspline_model_file.cpp
-  src/extract/ridge_types.cpp
+# One static library per folder, each with one job; libridges.so (capi/) exports only the C ABI
+# of include/ridges/ridges.h, and the `ridges` tool (cli/) sits beside it.
+#
+#   base      vectors, boxes, rigid motions, run control, errors      (no dependencies)
+#   field     B-spline fields and the sources that are fields          (polynomials, grids, .rbs)
+#   surface   the isosurface: projection, Monge jet
+#   extract   the stages: surface cells, seeds, umbilics, tracing, classification
+#   readers   data in: the only code with OpenVDB, assimp, teem, nifticlib
+#   meshing   the isosurface as a triangle mesh (OpenVDB's volume-to-mesh)
+#   run       one extraction end to end: settings, placement, probe
+#   output    JSON, VTK, OBJ, PLY
+function(ridges_library name)
+  add_library(${name} STATIC ${ARGN})
+  target_include_directories(${name} PUBLIC include)
+  target_link_libraries(${name} PRIVATE ridges_warnings)
+endfunction()
+
+ridges_library(ridges_base src/base/box.cpp src/base/rigid_motion.cpp)
+target_link_libraries(ridges_base PUBLIC Threads::Threads)
+
+ridges_library(ridges_field
+  src/field/knot_vector.cpp
+  src/field/coefficient_source.cpp
+  src/field/bspline_field.cpp
+  src/field/polynomial.cpp
+  src/field/polynomial_field.cpp
+  src/field/dense_grid.cpp
+  src/field/bspline_model_file.cpp)
+target_link_libraries(ridges_field PUBLIC ridges_base)
+
+ridges_library(ridges_surface src/surface/monge_jet.cpp src/surface/surface_projection.cpp)
+target_link_libraries(ridges_surface PUBLIC ridges_field)
+
+ridges_library(ridges_extract
+  src/extract/extraction_result.cpp
   src/extract/ridge_jet.cpp
-  src/extract/umbilics.cpp
   src/extract/segment_index.cpp
   src/extract/surface_cells.cpp
+  src/extract/surface_loops.cpp
+  src/extract/seed_refinement.cpp
   src/extract/seeds.cpp
+  src/extract/non_generic.cpp
+  src/extract/umbilic_geometry.cpp
+  src/extract/umbilics.cpp
   src/extract/ridge_tracer.cpp
-  src/extract/extract_ridges.cpp
-  src/extract/world_transform.cpp
-  src/io/result_files.cpp)
-target_include_directories(ridges_core PUBLIC include)
-target_link_libraries(ridges_core PUBLIC Threads::Threads TBB::tbb nlohmann_json::nlohmann_json PRIVATE ridges_warnings)
-set_target_properties(ridges_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  src/extract/tracing.cpp
+  src/extract/classification.cpp
+  src/extract/extract_ridges.cpp)
+target_link_libraries(ridges_extract PUBLIC ridges_surface TBB::tbb)
 
-# ridges_io: data coming in (OpenVDB, assimp, teem, nifticlib). Heavy headers stay here.
-add_library(ridges_io STATIC
-  src/sources/io/load_source.cpp
-  src/sources/io/vdb_field.cpp
-  src/sources/io/vdb_source.cpp
-  src/sources/io/mesh_source.cpp
-  src/sources/io/volume_files.cpp
-  src/sources/io/convert.cpp
-  src/sources/io/vdb_files.cpp
-  src/sources/io/surface_mesh.cpp
-  src/run/extraction_run.cpp)
-target_include_directories(ridges_io PUBLIC include)
-target_include_directories(ridges_io SYSTEM PRIVATE ${TEEM_INCLUDE_DIR} ${NIFTI_INCLUDE_DIR}
+foreach(lib ridges_base ridges_field ridges_surface ridges_extract)
+  set_target_properties(${lib} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+endforeach()
+
+# No hidden visibility for the OpenVDB users: OpenVDB registers grid types through inline
+# templates whose statics must be shared with libopenvdb. The shared library still exports
+# only the C ABI.
+ridges_library(ridges_readers
+  src/readers/file_type.cpp
+  src/readers/load_source.cpp
+  src/readers/memory_guard.cpp
+  src/readers/mesh_files.cpp
+  src/readers/distance_smoothing.cpp
+  src/readers/mesh_field.cpp
+  src/readers/points_field.cpp
+  src/readers/vdb_field.cpp
+  src/readers/vdb_source.cpp
+  src/readers/vdb_files.cpp
+  src/readers/volume_files.cpp
+  src/readers/convert.cpp)
+target_include_directories(ridges_readers SYSTEM PRIVATE ${TEEM_INCLUDE_DIR} ${NIFTI_INCLUDE_DIR}
   ${NIFTI_INCLUDE_DIR}/nifti)
-target_link_libraries(ridges_io PUBLIC ridges_core
-  PRIVATE OpenVDB::openvdb assimp::assimp ${NIFTI_IO_LIBRARY} ${NIFTI_ZNZ_LIBRARY} ${TEEM_LIBRARY}
-  ridges_warnings)
-# No hidden visibility here: OpenVDB registers grid types through inline templates whose
-# statics must be shared with libopenvdb. The shared library still exports only the C ABI.
+target_link_libraries(ridges_readers PUBLIC ridges_field
+  PRIVATE OpenVDB::openvdb assimp::assimp ${NIFTI_IO_LIBRARY} ${NIFTI_ZNZ_LIBRARY} ${TEEM_LIBRARY})
 
+ridges_library(ridges_meshing src/meshing/isosurface_mesh.cpp)
+target_link_libraries(ridges_meshing PUBLIC ridges_extract PRIVATE OpenVDB::openvdb)
+
+ridges_library(ridges_run src/run/settings.cpp src/run/placement.cpp src/run/probe.cpp
+  src/run/extraction_run.cpp)
+target_link_libraries(ridges_run PUBLIC ridges_readers ridges_extract ridges_meshing)
+
+ridges_library(ridges_output src/output/result_json.cpp src/output/result_files.cpp)
+target_link_libraries(ridges_output PUBLIC ridges_run nlohmann_json::nlohmann_json)
 
 add_library(ridges SHARED capi/ridges_c.cpp capi/job.cpp)
-target_link_libraries(ridges PRIVATE ridges_io ridges_core ridges_warnings)
+target_link_libraries(ridges PRIVATE ridges_output ridges_run ridges_warnings)
 target_compile_definitions(ridges PRIVATE RIDGES_VERSION_STRING="${PROJECT_VERSION}")
 set_target_properties(ridges PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   LINK_OPTIONS "-Wl,--exclude-libs,ALL;-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/exports.map"
@@ -56,6 +92,6 @@ set_target_properties(ridges PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_
 
 add_executable(ridges_cli cli/main.cpp cli/source_options.cpp cli/probe_command.cpp
   cli/extract_command.cpp cli/convert_command.cpp)
-target_link_libraries(ridges_cli PRIVATE ridges_io ridges_core ridges CLI11::CLI11 nlohmann_json::nlohmann_json ridges_warnings)
+target_link_libraries(ridges_cli PRIVATE ridges_output ridges_run ridges CLI11::CLI11 ridges_warnings)
 set_target_properties(ridges_cli PROPERTIES OUTPUT_NAME ridges
   BUILD_RPATH "$<TARGET_FILE_DIR:ridges>")

@@ -9,9 +9,10 @@ add_executable(ridges_tests
   test_monge_jet.cpp
   test_grid_convergence.cpp
   test_extraction.cpp
+  test_stages.cpp
   test_real_data_in.cpp)
 target_include_directories(ridges_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ridges_tests PRIVATE ridges_io ridges_core OpenVDB::openvdb GTest::gtest_main ridges_warnings)
+target_link_libraries(ridges_tests PRIVATE ridges_output ridges_run OpenVDB::openvdb GTest::gtest_main ridges_warnings)
 gtest_discover_tests(ridges_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
 
 add_executable(ridges_c_abi_test test_c_abi.c)

@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <random>
 
-#include "ridges/bspline_field.hpp"
 #include "ridges/error.hpp"
-#include "ridges/polynomial.hpp"
+#include "ridges/field/bspline_field.hpp"
+#include "ridges/field/polynomial.hpp"
 
 namespace ridges {
 namespace {

@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "ridges/ridges.h"
 
@@ -128,7 +129,7 @@ static void test_polynomial_job(void) {
   /* Two closed ellipses and four arcs between umbilics, as the C++ tests find. */
   CHECK(r.n.ridges == 6);
   double domain[6];
-  CHECK(ridges_job_domain(job, domain) == RIDGES_OK);
+  CHECK(ridges_job_domain(job, domain, NULL) == RIDGES_OK);
   CHECK(domain[0] == -3.3 && domain[5] == 3.3);
   CHECK(r.offsets[0] == 0 && r.offsets[r.n.ridges] == (long long)r.n.points);
   double total = 0;
@@ -249,6 +250,40 @@ static void test_cancel(void) {
   ridges_job_free(job);
 }
 
+static double now_seconds(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Cancel reaches the loading stage too: a mesh at resolution 512 (its distance field takes many
+ * seconds) cancelled 0.5 s into loading ends within 2 s. */
+static void test_cancel_while_loading(void) {
+  float* xyz;
+  int* tris;
+  size_t nv, nt;
+  unit_sphere(96, 192, &xyz, &nv, &tris, &nt);
+  ridges_params p;
+  ridges_params_init(&p);
+  p.resolution = 512;
+  ridges_job* job = NULL;
+  CHECK(ridges_job_start_mesh(xyz, nv, tris, nt, NULL, &p, &job) == RIDGES_OK);
+  const struct timespec half = {0, 500000000};
+  nanosleep(&half, NULL);
+  char stage[64] = "";
+  CHECK(ridges_job_poll(job, NULL, stage, sizeof stage) == RIDGES_JOB_RUNNING);
+  const double t0 = now_seconds();
+  ridges_job_cancel(job);
+  CHECK(ridges_job_wait(job) == RIDGES_JOB_CANCELLED);
+  const double seconds = now_seconds() - t0;
+  if (seconds >= 2.0) fprintf(stderr, "cancel in '%s' took %.2f s\n", stage, seconds);
+  CHECK(seconds < 2.0);
+  CHECK(strcmp(stage, "loading") == 0 || strstr(stage, "distance") != NULL);
+  ridges_job_free(job);
+  free(xyz);
+  free(tris);
+}
+
 static int failed_with(ridges_job* job, const char* text) {
   const int ok = ridges_job_wait(job) == RIDGES_JOB_FAILED && strstr(ridges_job_error(job), text);
   if (!ok) fprintf(stderr, "expected a failure with '%s', got '%s'\n", text, ridges_job_error(job));
@@ -272,10 +307,10 @@ static void test_bad_jobs(void) {
   CHECK(ridges_job_start_polynomial("x^2+y^2+z^2-4", box, &p, &job) == RIDGES_ERROR);
   ridges_params_init(&p);
   p.resolution = 1;
-  CHECK(ridges_job_start_file("x.obj", NULL, &p, &job) == RIDGES_ERROR);
-  CHECK(ridges_job_start_file("/nonexistent/volume.vdb", "", NULL, &job) == RIDGES_OK);
+  CHECK(ridges_job_start_file("x.obj", NULL, NULL, &p, &job) == RIDGES_ERROR);
+  CHECK(ridges_job_start_file("/nonexistent/volume.vdb", "", NULL, NULL, &job) == RIDGES_OK);
   CHECK(failed_with(job, "/nonexistent/volume.vdb"));
-  CHECK(ridges_job_start_file("", NULL, NULL, &job) == RIDGES_ERROR);
+  CHECK(ridges_job_start_file("", NULL, NULL, NULL, &job) == RIDGES_ERROR);
 
   /* Meshes: empty, NaN, bad index. */
   const float tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
@@ -327,11 +362,12 @@ int main(void) {
   CHECK(ridges_probe_polynomial("x^2+y^2+z^2-4", box, 0.0, 7, points, 1, out) == RIDGES_ERROR);
   const double center[3] = {0, 0, 0};
   CHECK(ridges_probe_polynomial("x^2+y^2+z^2-4", box, 0.0, 0, center, 1, out) == RIDGES_ERROR);
-  CHECK(strstr(ridges_last_error(), "point 0") != NULL);
+  CHECK(strstr(ridges_last_error(), "point 1") != NULL);
 
   test_polynomial_job();
   test_mesh_job_with_world_matrix();
   test_cancel();
+  test_cancel_while_loading();
   test_bad_jobs();
 
   if (failures == 0) printf("c abi: all checks passed\n");

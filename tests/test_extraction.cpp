@@ -10,11 +10,12 @@
 #include <thread>
 
 #include "ridges/error.hpp"
-#include "ridges/extract/cancel.hpp"
 #include "ridges/extract/extract_ridges.hpp"
 #include "ridges/extract/ridge_jet.hpp"
-#include "ridges/sources/dense_grid.hpp"
-#include "ridges/surface_projection.hpp"
+#include "ridges/field/dense_grid.hpp"
+#include "ridges/run/settings.hpp"
+#include "ridges/run_control.hpp"
+#include "ridges/surface/surface_projection.hpp"
 #include "support/geometry_support.hpp"
 
 namespace ridges {
@@ -331,12 +332,17 @@ TEST(Extraction, BadInputIsRefusedClearly) {
     EXPECT_NE(std::string(e.what()).find("no surface at this isovalue"), std::string::npos);
   }
   const Surface ok = test::polynomial_surface("x^2/4+y^2+z^2-1", Box{{-3, -2, -2}, {3, 2, 2}});
+  // Options are checked once for every front end (run/settings.hpp).
   ExtractionOptions bad;
   bad.tolerance = 0;
-  EXPECT_THROW(extract_ridges(ok, bad), Error);
+  EXPECT_THROW(validate_extraction_options(bad), Error);
   bad = {};
   bad.max_ridges = bad.min_ridges = false;
-  EXPECT_THROW(extract_ridges(ok, bad), Error);
+  EXPECT_THROW(validate_extraction_options(bad), Error);
+  bad = {};
+  bad.max_turn = NAN;
+  EXPECT_THROW(validate_extraction_options(bad), Error);
+  EXPECT_NO_THROW(validate_extraction_options(ExtractionOptions{}));
 }
 
 TEST(Extraction, ZeroGradientOnTheSurfaceIsSkippedAndCounted) {
@@ -346,7 +352,7 @@ TEST(Extraction, ZeroGradientOnTheSurfaceIsSkippedAndCounted) {
   ExtractionResult r;
   ASSERT_NO_THROW(r = extract_ridges(s));
   EXPECT_GT(r.stats.surface_samples, 100);
-  EXPECT_EQ(r.stats.zero_gradient_points, r.stats.surface_samples);
+  EXPECT_EQ(r.stats.zero_gradient_samples, r.stats.surface_samples);
   EXPECT_TRUE(r.ridges.empty());
   bool noted = false;
   for (const std::string& n : r.stats.notes) noted |= n.find("zero gradient") != std::string::npos;
@@ -358,14 +364,13 @@ TEST(Extraction, CancelReturnsPromptlyWithoutAResult) {
                                              Box{{-1.2, -1.2, -1.2}, {1.2, 1.2, 1.2}});
   std::atomic<bool> cancel{false};
   ExtractionOptions o;
-  o.cancel = &cancel;
   o.seed_spacing = 1.0 / 300;  // long enough to be cancelled mid-run
   std::thread stopper([&] {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     cancel = true;
   });
   const auto t0 = std::chrono::steady_clock::now();
-  EXPECT_THROW(extract_ridges(s, o), Cancelled);
+  EXPECT_THROW(extract_ridges(s, o, RunControl(&cancel, nullptr)), Cancelled);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   stopper.join();

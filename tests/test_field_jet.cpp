@@ -2,7 +2,7 @@
 
 #include <set>
 
-#include "ridges/field_jet.hpp"
+#include "ridges/field/field_jet.hpp"
 
 namespace ridges {
 

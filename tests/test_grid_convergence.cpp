@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <random>
 
-#include "ridges/monge_jet.hpp"
-#include "ridges/sources/dense_grid.hpp"
-#include "ridges/surface_projection.hpp"
+#include "ridges/field/dense_grid.hpp"
+#include "ridges/surface/monge_jet.hpp"
+#include "ridges/surface/surface_projection.hpp"
 #include "support/geometry_support.hpp"
 
 namespace ridges {

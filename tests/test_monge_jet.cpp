@@ -6,8 +6,8 @@
 #include <random>
 
 #include "ridges/error.hpp"
-#include "ridges/monge_jet.hpp"
-#include "ridges/surface_projection.hpp"
+#include "ridges/surface/monge_jet.hpp"
+#include "ridges/surface/surface_projection.hpp"
 #include "support/geometry_support.hpp"
 
 namespace ridges {

@@ -5,8 +5,8 @@
 #include <random>
 
 #include "ridges/error.hpp"
-#include "ridges/polynomial.hpp"
-#include "ridges/sources/polynomial_field.hpp"
+#include "ridges/field/polynomial.hpp"
+#include "ridges/field/polynomial_field.hpp"
 
 namespace ridges {
 namespace {

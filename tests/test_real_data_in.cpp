@@ -14,12 +14,12 @@
 
 #include "ridges/error.hpp"
 #include "ridges/extract/extract_ridges.hpp"
-#include "ridges/extract/world_transform.hpp"
-#include "ridges/sources/convert.hpp"
-#include "ridges/sources/load_source.hpp"
-#include "ridges/sources/mesh_source.hpp"
-#include "ridges/sources/vdb_source.hpp"
-#include "ridges/sources/volume_files.hpp"
+#include "ridges/readers/convert.hpp"
+#include "ridges/readers/load_source.hpp"
+#include "ridges/readers/mesh_source.hpp"
+#include "ridges/readers/vdb_source.hpp"
+#include "ridges/readers/volume_files.hpp"
+#include "ridges/run/placement.hpp"
 
 namespace ridges {
 namespace {
@@ -98,7 +98,7 @@ TEST(VdbSource, LevelSetEllipsoidGivesTheUmbilicsAndPrincipalPlanes) {
   EXPECT_EQ(src.surface.interior, Interior::Below);
   EXPECT_EQ(src.surface.iso, 0.0);
   ExtractionResult r = extract_ridges(src.surface);
-  to_world(r, src.world_from_field);
+  to_world(r, nullptr, src.world_from_field, std::nullopt);
   // Voxel-induced accuracy: the B-spline filters the sampled distance (voxel 0.08).
   expect_ellipsoid_umbilics(r, 0.02);
   EXPECT_LT(r.stats.cells_retained, r.stats.cells_total / 4);
@@ -120,7 +120,7 @@ TEST(VdbSource, GridTransformsMoveTheRidgesExactly) {
   // world = R (s x) + t with a rotation about a skew axis, scale 2, a translation.
   const double s = 2.0, angle = 0.7;
   const Vec3 axis = normalized(Vec3{1, 2, 3}), t{1.5, -2.0, 0.25};
-  Similarity motion;
+  RigidMotion motion;
   const double c = std::cos(angle), si = std::sin(angle);
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
@@ -143,7 +143,7 @@ TEST(VdbSource, GridTransformsMoveTheRidgesExactly) {
     spec.path = path;
     const LoadedSource src = load_source(spec);
     ExtractionResult r = extract_ridges(src.surface);
-    to_world(r, src.world_from_field);
+    to_world(r, nullptr, src.world_from_field, std::nullopt);
     return r;
   };
   const ExtractionResult a = run(tmp.file("base.vdb")), b = run(tmp.file("moved.vdb"));
@@ -239,7 +239,7 @@ TEST(MeshSource, FinelyMeshedEllipsoidGivesFourUmbilicsNearTheClosedForm) {
   ExtractionOptions o;
   o.flat_curvature = src.flat_curvature;
   ExtractionResult r = extract_ridges(src.surface, o);
-  to_world(r, src.world_from_field);
+  to_world(r, nullptr, src.world_from_field, std::nullopt);
   expect_ellipsoid_umbilics(r, 0.06);  // voxel 6/96 = 0.0625
 }
 
@@ -255,7 +255,7 @@ TEST(MeshSource, SmoothingRemovesFacetRidgesAndKeepsTheUmbilics) {
     ExtractionOptions o;
     o.flat_curvature = src.flat_curvature;
     ExtractionResult r = extract_ridges(src.surface, o);
-    to_world(r, src.world_from_field);
+    to_world(r, nullptr, src.world_from_field, std::nullopt);
     return r;
   };
   const ExtractionResult raw = extract(0), smoothed = extract(-1);

@@ -5,9 +5,9 @@
 #include <sstream>
 
 #include "ridges/error.hpp"
-#include "ridges/sources/bspline_model_file.hpp"
-#include "ridges/sources/dense_grid.hpp"
-#include "ridges/sources/load_source.hpp"
+#include "ridges/field/bspline_model_file.hpp"
+#include "ridges/field/dense_grid.hpp"
+#include "ridges/readers/load_source.hpp"
 
 namespace ridges {
 namespace {

@@ -1,19 +1,16 @@
 #include "job.hpp"
 
-#include "ridges/extract/cancel.hpp"
-
 namespace ridges::capi {
 
-Job::Job(RunRequest request) {
-  request.options.cancel = &cancel_;
-  request.options.progress = [this](const char* stage, double fraction) {
-    std::lock_guard<std::mutex> lock(progress_mutex_);
-    // Workers report out of order; the bar never moves back.
-    if (fraction >= fraction_) {
-      fraction_ = fraction;
-      stage_ = stage;
-    }
-  };
+Job::Job(RunRequest request)
+    : control_(&cancel_, [this](const char* stage, double fraction) {
+        std::lock_guard<std::mutex> lock(progress_mutex_);
+        // Workers report out of order; the bar never moves back.
+        if (fraction >= fraction_) {
+          fraction_ = fraction;
+          stage_ = stage;
+        }
+      }) {
   thread_ = std::thread([this, r = std::move(request)]() mutable { run(std::move(r)); });
 }
 
@@ -25,7 +22,7 @@ Job::~Job() {
 void Job::run(RunRequest request) {
   JobState end = JobState::Failed;
   try {
-    result_ = run_extraction(request);
+    result_ = run_extraction(request, control_);
     end = JobState::Done;
   } catch (const Cancelled&) {
     error_ = "cancelled";

@@ -33,6 +33,7 @@ class Job {
   void run(RunRequest request);
 
   std::atomic<bool> cancel_{false};
+  RunControl control_;  // cancel_ and the progress below
   std::atomic<JobState> state_{JobState::Running};
   mutable std::mutex progress_mutex_;
   std::mutex join_mutex_;  // wait() may be called from several threads

@@ -6,11 +6,13 @@
 
 #include "job.hpp"
 #include "ridges/error.hpp"
-#include "ridges/extract/ridge_types.hpp"
-#include "ridges/monge_jet.hpp"
+#include "ridges/extract/extraction_result.hpp"
+#include "ridges/output/result_files.hpp"
+#include "ridges/output/result_json.hpp"
+#include "ridges/readers/load_source.hpp"
 #include "ridges/ridges.h"
-#include "ridges/sources/load_source.hpp"
-#include "ridges/surface_projection.hpp"
+#include "ridges/run/probe.hpp"
+#include "ridges/run/settings.hpp"
 
 namespace {
 
@@ -63,9 +65,7 @@ ridges_params checked_params(const ridges_params* given) {
   p = *given;
   if (p.curvatures < 1 || p.curvatures > 3)
     throw ridges::Error("curvatures must be RIDGES_MAX_RIDGES, RIDGES_MIN_RIDGES or both");
-  if (p.resolution < 8 || p.resolution > 4096) throw ridges::Error("resolution must be 8..4096");
-  if (p.degree < 2 || p.degree > 7) throw ridges::Error("degree must be 2..7");
-  return p;
+  return p;  // numeric ranges: validated with every other front end's (run/settings.hpp)
 }
 
 ridges::RunRequest request_from(const ridges_params& p, ridges::SourceSpec spec) {
@@ -109,6 +109,10 @@ int start_job(ridges_job** job, Build&& build) {
     if (!job) throw ridges::Error("null argument");
     ridges::RunRequest request;
     build(request);
+    // Refused here, before a thread starts, with the same rules as every front end.
+    ridges::validate_source_spec(request.spec);
+    ridges::validate_extraction_options(request.options);
+    if (request.placement) ridges::validate_placement(*request.placement);
     *job = new ridges_job(std::move(request));
   });
 }
@@ -163,22 +167,34 @@ int ridges_probe_polynomial(const char* polynomial, const double box[6], double 
     spec.box = ridges::Box{{box[0], box[2], box[4]}, {box[1], box[3], box[5]}};
     spec.iso = iso;
     spec.interior = to_interior(interior);
-    const ridges::LoadedSource source = ridges::load_source(spec);
+    std::vector<ridges::Vec3> starts(count);
+    for (size_t i = 0; i < count; ++i)
+      starts[i] = {points[3 * i], points[3 * i + 1], points[3 * i + 2]};
+    const std::vector<ridges::ProbeSample> samples =
+        ridges::probe_points(ridges::load_source(spec), starts);
     std::vector<double> values;
     values.reserve(count * RIDGES_PROBE_STRIDE);
-    for (size_t i = 0; i < count; ++i) {
-      const ridges::Vec3 start{points[3 * i], points[3 * i + 1], points[3 * i + 2]};
-      ridges::ProjectionResult r = ridges::try_project_to_surface(source.surface, start);
-      if (!r.point) throw ridges::Error("point " + std::to_string(i) + ": " + r.failure);
-      const ridges::MongeJet m = ridges::monge_jet_at(source.surface, *r.point);
-      const ridges::Vec3 p = *r.point;
+    for (const ridges::ProbeSample& s : samples) {
+      const ridges::MongeJet& m = s.jet;
+      const ridges::Vec3 p = s.position;
       const double row[RIDGES_PROBE_STRIDE] = {
-          p.x,    p.y,    p.z,    m.normal.x, m.normal.y, m.normal.z, m.k1,   m.k2,   m.t1.x,
-          m.t1.y, m.t1.z, m.t2.x, m.t2.y,     m.t2.z,     m.phi1,     m.phi2, m.P1,   m.P2,
+          p.x,    p.y,    p.z,    s.normal.x, s.normal.y, s.normal.z, m.k1,   m.k2,   s.t1.x,
+          s.t1.y, s.t1.z, s.t2.x, s.t2.y,     s.t2.z,     m.phi1,     m.phi2, m.P1,   m.P2,
           m.b[0], m.b[1], m.b[2], m.b[3],     m.c[0],     m.c[1],     m.c[2], m.c[3], m.c[4]};
       values.insert(values.end(), row, row + RIDGES_PROBE_STRIDE);
     }
     std::copy(values.begin(), values.end(), out);
+  });
+}
+
+int ridges_setting_range(const char* name, double* lo, double* hi, int* open) {
+  return guarded([&] {
+    if (!name) throw ridges::Error("null argument");
+    const std::optional<ridges::SettingRange> r = ridges::setting_range(name);
+    if (!r) throw ridges::Error(std::string("no setting named '") + name + "'");
+    if (lo) *lo = r->lo;
+    if (hi) *hi = r->hi;
+    if (open) *open = r->open ? 1 : 0;
   });
 }
 
@@ -215,21 +231,15 @@ int ridges_job_start_mesh(const float* xyz, size_t vertex_count, const int* tria
     const ridges_params p = checked_params(params);
     request = request_from(p, spec_from(p));
     ridges::TriangleMesh mesh;
-    mesh.xyz.resize(3 * vertex_count);
-    for (size_t v = 0; v < vertex_count; ++v) {
-      const double x = xyz[3 * v], y = xyz[3 * v + 1], z = xyz[3 * v + 2];
-      for (int r = 0; r < 3; ++r)
-        mesh.xyz[3 * v + r] = m ? static_cast<float>(m[4 * r] * x + m[4 * r + 1] * y +
-                                                     m[4 * r + 2] * z + m[4 * r + 3])
-                                : xyz[3 * v + r];
-    }
+    mesh.xyz.assign(xyz, xyz + 3 * vertex_count);
     mesh.faces.assign(triangles, triangles + 3 * triangle_count);
     request.mesh = std::move(mesh);
+    if (m) request.placement = ridges::Placement::from_rows(m);
   });
 }
 
-int ridges_job_start_file(const char* path, const char* grid, const ridges_params* params,
-                          ridges_job** job) {
+int ridges_job_start_file(const char* path, const char* grid, const double* world_matrix,
+                          const ridges_params* params, ridges_job** job) {
   return start_job(job, [&](ridges::RunRequest& request) {
     if (!path) throw ridges::Error("null argument");
     if (!*path) throw ridges::Error("empty file path");
@@ -238,6 +248,7 @@ int ridges_job_start_file(const char* path, const char* grid, const ridges_param
     spec.path = path;
     if (grid) spec.grid = grid;
     request = request_from(p, std::move(spec));
+    if (world_matrix) request.placement = ridges::Placement::from_rows(world_matrix);
   });
 }
 
@@ -300,11 +311,14 @@ int ridges_job_counts(const ridges_job* job, ridges_counts* counts) {
   });
 }
 
-int ridges_job_domain(const ridges_job* job, double box[6]) {
+int ridges_job_domain(const ridges_job* job, double box[6], double* diagonal) {
   return guarded([&] {
-    if (!box) throw ridges::Error("null argument");
-    const ridges::Json& d = finished(job).source.at("domain");
-    for (int i = 0; i < 6; ++i) box[i] = d.at(static_cast<std::size_t>(i)).get<double>();
+    const ridges::Box& d = finished(job).domain;
+    if (box) {
+      const double values[6] = {d.lo.x, d.hi.x, d.lo.y, d.hi.y, d.lo.z, d.hi.z};
+      std::copy(values, values + 6, box);
+    }
+    if (diagonal) *diagonal = d.diagonal();
   });
 }
 

@@ -3,8 +3,9 @@
 #include <iostream>
 #include <memory>
 
-#include "ridges/io/result_files.hpp"
-#include "ridges/sources/convert.hpp"
+#include "ridges/output/result_files.hpp"
+#include "ridges/readers/convert.hpp"
+#include "ridges/run/settings.hpp"
 #include "source_options.hpp"
 
 namespace ridges::cli {
@@ -21,7 +22,9 @@ void add_convert_command(CLI::App& app) {
   cmd->add_option("OUTPUT", o->output, "Output .vdb file")->required();
   cmd->callback([o] {
     check_writable(o->output);
-    for (const std::string& n : convert_to_vdb(o->source.spec(), o->output))
+    const SourceSpec spec = o->source.spec();
+    validate_source_spec(spec);
+    for (const std::string& n : convert_to_vdb(spec, o->output))
       std::cerr << "ridges: note: " << n << '\n';
   });
 }

@@ -5,7 +5,8 @@
 #include <memory>
 
 #include "ridges/error.hpp"
-#include "ridges/io/result_files.hpp"
+#include "ridges/output/result_files.hpp"
+#include "ridges/output/result_json.hpp"
 #include "ridges/run/extraction_run.hpp"
 #include "source_options.hpp"
 

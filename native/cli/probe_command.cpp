@@ -7,9 +7,8 @@
 #include <sstream>
 
 #include "ridges/error.hpp"
-#include "ridges/extract/world_transform.hpp"
-#include "ridges/monge_jet.hpp"
-#include "ridges/surface_projection.hpp"
+#include "ridges/run/probe.hpp"
+#include "ridges/run/settings.hpp"
 #include "source_options.hpp"
 
 namespace ridges::cli {
@@ -45,21 +44,26 @@ nlohmann::ordered_json to_json(Vec3 v) {
 }
 
 void run_probe(const ProbeOptions& options) {
-  const LoadedSource source = load_source(options.source.spec());
-  const std::vector<Vec3> points = read_points(options.points_path);
+  const SourceSpec spec = options.source.spec();
+  validate_source_spec(spec);
+  const LoadedSource source = load_source(spec);
+  std::vector<ProbeSample> samples;
+  try {
+    samples = probe_points(source, read_points(options.points_path));
+  } catch (const Cancelled&) {
+    throw;
+  } catch (const Error& e) {
+    throw Error(options.points_path + ": " + e.what());
+  }
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
-  const Similarity& w = source.world_from_field;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const ProjectionResult r = try_project_to_surface(source.surface, to_field(w, points[i]));
-    if (!r.point)
-      throw Error(options.points_path + ": point " + std::to_string(i + 1) + ": " + r.failure);
-    const MongeJet m = monge_jet_at(source.surface, *r.point);
-    out.push_back({{"position", to_json(w.apply(*r.point))},
-                   {"normal", to_json(w.rotate(m.normal))},
+  for (const ProbeSample& p : samples) {
+    const MongeJet& m = p.jet;
+    out.push_back({{"position", to_json(p.position)},
+                   {"normal", to_json(p.normal)},
                    {"k1", m.k1},
                    {"k2", m.k2},
-                   {"t1", to_json(w.rotate(m.t1))},
-                   {"t2", to_json(w.rotate(m.t2))},
+                   {"t1", to_json(p.t1)},
+                   {"t2", to_json(p.t2)},
                    {"phi1", m.phi1},
                    {"phi2", m.phi2},
                    {"P1", m.P1},

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "ridges/sources/load_source.hpp"
+#include "ridges/readers/load_source.hpp"
 
 namespace ridges::cli {
 

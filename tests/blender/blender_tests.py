@@ -119,8 +119,6 @@ class AddonTest(unittest.TestCase):
             res = self.bindings.run(started.job)
         finally:
             started.cleanup()
-        if started.object_matrix is not None:
-            res = res.transformed(started.object_matrix)
         return res
 
     # -- the add-on as installed -------------------------------------------------------------

@@ -7,9 +7,9 @@
 #include <random>
 #include <string>
 
-#include "ridges/monge_jet.hpp"
-#include "ridges/sources/polynomial_field.hpp"
-#include "ridges/surface.hpp"
+#include "ridges/field/polynomial_field.hpp"
+#include "ridges/surface/monge_jet.hpp"
+#include "ridges/surface/surface.hpp"
 
 namespace ridges::test {
 

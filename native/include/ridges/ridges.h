@@ -17,7 +17,7 @@ extern "C" {
 #endif
 
 /* Bumped whenever a function or struct of this header changes. */
-#define RIDGES_ABI_VERSION 2
+#define RIDGES_ABI_VERSION 3
 
 enum ridges_status { RIDGES_OK = 0, RIDGES_ERROR = 1 };
 enum ridges_interior {
@@ -110,8 +110,10 @@ RIDGES_API int ridges_job_start_mesh(const float* xyz, size_t vertex_count, cons
                                      size_t triangle_count, const double* world_matrix,
                                      const ridges_params* params, ridges_job** job);
 /* Any file `ridges extract` reads (.vdb, .nrrd, .nii, meshes, points, .rbs); grid names the VDB
- * grid (NULL or "": the first scalar grid). */
-RIDGES_API int ridges_job_start_file(const char* path, const char* grid,
+ * grid (NULL or "": the first scalar grid). world_matrix (16 doubles, row-major; NULL: identity)
+ * places the file's own world (e.g. a Blender volume object's matrix_world): the result is moved
+ * by it; a uniform scale also scales curvatures and lengths. */
+RIDGES_API int ridges_job_start_file(const char* path, const char* grid, const double* world_matrix,
                                      const ridges_params* params, ridges_job** job);
 /* polynomial(x, y, z) = iso on the box (xmin xmax ymin ymax zmin zmax). */
 RIDGES_API int ridges_job_start_polynomial(const char* polynomial, const double box[6],
@@ -138,8 +140,14 @@ typedef struct ridges_counts {
 RIDGES_API int ridges_job_counts(const ridges_job* job, ridges_counts* counts);
 
 /* The B-spline field's domain box (xmin xmax ymin ymax zmin zmax) of a finished job, in the
- * field's coordinates: lengths such as min_length are fractions of its diagonal. */
-RIDGES_API int ridges_job_domain(const ridges_job* job, double box[6]);
+ * field's coordinates, and its diagonal: lengths such as min_length are fractions of it. Either
+ * may be NULL. */
+RIDGES_API int ridges_job_domain(const ridges_job* job, double box[6], double* diagonal);
+
+/* The allowed range of a numeric setting of ridges_params (its field name, e.g. "resolution"):
+ * lo <= value <= hi, or lo < value < hi when *open is 1 (hi may be infinite). RIDGES_ERROR for an
+ * unknown name. Any output may be NULL. */
+RIDGES_API int ridges_setting_range(const char* name, double* lo, double* hi, int* open);
 
 /* Buffers for ridges_job_fetch; each may be NULL (not written). Sizes in elements: P points,
  * R ridges, U umbilics, V surface vertices, T surface triangles. */

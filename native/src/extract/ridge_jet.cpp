@@ -4,11 +4,6 @@
 
 namespace ridges {
 
-PointClass RidgeJet::point_class() const {
-  if (P >= 0) return PointClass::Hyperbolic;
-  return std::abs(k) > std::abs(k_other) ? PointClass::Crest : PointClass::Elliptic;
-}
-
 double RidgeJet::distance_estimate() const {
   const double g = norm(grad_phi);
   return g > 0 ? std::abs(phi) / g : INFINITY;
@@ -29,13 +24,6 @@ RidgeJet ridge_values(const MongeJet& m, Vec3 p, Curvature c, const Vec3* orient
     r.phi = -r.phi;
   }
   return r;
-}
-
-bool evaluate_ridge_jet(const Surface& s, Vec3 p, Curvature c, const Vec3* orient, RidgeJet& out) {
-  MongeJet m;
-  if (!compute_monge_jet(s.field->evaluate(p, 4), s.interior, m)) return false;
-  out = ridge_jet(m, p, c, orient);
-  return true;
 }
 
 RidgeJet ridge_jet(const MongeJet& m, Vec3 p, Curvature c, const Vec3* orient) {

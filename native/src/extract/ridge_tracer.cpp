@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ridges/extract/cancel.hpp"
+#include "ridges/run_control.hpp"
 
 namespace ridges {
 
@@ -14,8 +14,14 @@ UmbilicSet::UmbilicSet(const std::vector<Umbilic>& umbilics, double radius)
 }
 
 RidgeTracer::RidgeTracer(const Surface& s, const TraceSettings& settings,
-                         const UmbilicSet& umbilics, const SegmentIndex& traced)
-    : s_(s), o_(settings), umbilics_(umbilics), traced_(traced), domain_(s.field->domain()) {}
+                         const UmbilicSet& umbilics, const SegmentIndex& traced,
+                         const RunControl& control)
+    : s_(s),
+      o_(settings),
+      umbilics_(umbilics),
+      traced_(traced),
+      control_(control),
+      domain_(s.field->domain()) {}
 
 std::optional<RidgeJet> RidgeTracer::correct(Vec3 start, Vec3 orient) const {
   // Newton on the two equations f = iso and phi = 0 at once: grad f is normal and grad_S phi
@@ -77,7 +83,7 @@ RidgeTracer::Half RidgeTracer::trace_half(const RidgeJet& start, Vec3 direction,
   const double scale_floor = 1.0 / o_.diagonal;
   SegmentIndex own(o_.max_step);
   for (;;) {
-    check_cancel(o_.cancel);
+    control_.check();
     if (static_cast<int>(half.points.size()) >= o_.max_points) {
       half.end = EndReason::Limit;
       return half;
@@ -209,40 +215,16 @@ Ridge RidgeTracer::trace(const RidgeJet& seed, Vec3 direction, const Umbilic* fr
     ridge.ends[0] = backward.end;
     ridge.ends[1] = forward.end;
   }
-  std::vector<double> sharpness_density;
   for (const RidgeJet& j : jets) {
     ridge.points.push_back(j.position);
-    ridge.point_class.push_back(j.point_class());
     const bool max = o_.curvature == Curvature::Max;
     ridge.k1.push_back(max ? j.k : j.k_other);
     ridge.k2.push_back(max ? j.k_other : j.k);
+    ridge.P.push_back(j.P);
     const bool at_umbilic = j.k == j.k_other;
     ridge.residual.push_back(at_umbilic ? 0.0 : j.distance_estimate() / o_.diagonal);
-    sharpness_density.push_back(at_umbilic ? NAN : std::abs(j.P / j.separation()));
   }
-  // Umbilic end points take their neighbour's class and sharpness density.
-  for (std::size_t i = 0; i < jets.size(); ++i)
-    if (std::isnan(sharpness_density[i])) {
-      const std::size_t nb = i == 0 ? std::min<std::size_t>(1, jets.size() - 1) : i - 1;
-      sharpness_density[i] = std::isnan(sharpness_density[nb]) ? 0.0 : sharpness_density[nb];
-      ridge.point_class[i] = ridge.point_class[nb];
-    }
-  measure_ridge(ridge, sharpness_density, o_.diagonal);
   return ridge;
-}
-
-void measure_ridge(Ridge& r, const std::vector<double>& sharpness_density, double diagonal) {
-  r.length = r.strength = r.sharpness = 0;
-  const bool max = r.curvature == Curvature::Max;
-  for (std::size_t i = 0; i + 1 < r.points.size(); ++i) {
-    const double ds = norm(r.points[i + 1] - r.points[i]);
-    const double ka = std::abs(max ? r.k1[i] : r.k2[i]),
-                 kb = std::abs(max ? r.k1[i + 1] : r.k2[i + 1]);
-    r.length += ds;
-    r.strength += 0.5 * (ka + kb) * ds;
-    r.sharpness += 0.5 * (sharpness_density[i] + sharpness_density[i + 1]) * ds;
-  }
-  r.sharpness *= diagonal * diagonal;
 }
 
 }  // namespace ridges

@@ -24,7 +24,7 @@ void SegmentIndex::add_polyline(const std::vector<Vec3>& points, int ridge_id) {
     }
     for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
       for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
-        for (std::int64_t z = lo[2]; z <= hi[2]; ++z) cells_.emplace(key(x, y, z), id);
+        for (std::int64_t z = lo[2]; z <= hi[2]; ++z) cells_.emplace(spatial_hash_key(x, y, z), id);
   }
 }
 
@@ -36,7 +36,7 @@ double SegmentIndex::distance(Vec3 p, double radius, int ignore_from) const {
   for (std::int64_t x = c[0] - 1; x <= c[0] + 1; ++x)
     for (std::int64_t y = c[1] - 1; y <= c[1] + 1; ++y)
       for (std::int64_t z = c[2] - 1; z <= c[2] + 1; ++z) {
-        auto range = cells_.equal_range(key(x, y, z));
+        auto range = cells_.equal_range(spatial_hash_key(x, y, z));
         for (auto it = range.first; it != range.second; ++it) {
           const Segment& s = segments_[it->second];
           if (s.ridge >= ignore_from) continue;

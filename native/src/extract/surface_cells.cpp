@@ -6,11 +6,9 @@
 #include <limits>
 #include <sstream>
 
-#include "ridges/extract/cancel.hpp"
-
 namespace ridges {
 
-SurfaceCells find_surface_cells(const Surface& s, const std::atomic<bool>* cancel) {
+SurfaceCells find_surface_cells(const Surface& s, const RunControl& control) {
   const BSplineField& f = *s.field;
   const Index3 n = f.num_cells();
   const Index3 deg = f.degree();
@@ -41,11 +39,11 @@ SurfaceCells find_surface_cells(const Surface& s, const std::atomic<bool>* cance
     out.examined = static_cast<long long>(candidates->size());
     const std::size_t chunk = (candidates->size() + layers_count - 1) / layers_count;
     tbb::parallel_for(0, layers_count, [&](int layer) {
-      check_cancel(cancel);
+      control.check();
       std::vector<double> block(block_size);
       const std::size_t begin = layer * chunk, end = std::min(candidates->size(), begin + chunk);
       for (std::size_t i = begin; i < end; ++i) {
-        if (i % 1024 == 0) check_cancel(cancel);
+        if (i % 1024 == 0) control.check();
         const Index3& c = (*candidates)[i];
         if (c[0] < 0 || c[1] < 0 || c[2] < 0 || c[0] >= n[0] || c[1] >= n[1] || c[2] >= n[2])
           continue;
@@ -55,7 +53,7 @@ SurfaceCells find_surface_cells(const Surface& s, const std::atomic<bool>* cance
   } else {
     out.examined = out.total;
     tbb::parallel_for(0, n[2], [&](int z) {
-      check_cancel(cancel);
+      control.check();
       std::vector<double> block(block_size);
       for (int y = 0; y < n[1]; ++y)
         for (int x = 0; x < n[0]; ++x) visit({x, y, z}, z, block);

@@ -1,9 +1,6 @@
 // Parameters of an extraction. Every length is relative to the domain diagonal, so defaults work
-// for any scale.
+// for any scale. Their allowed ranges are in run/settings.hpp (one table for every front end).
 #pragma once
-
-#include <atomic>
-#include <functional>
 
 namespace ridges {
 
@@ -28,11 +25,6 @@ struct ExtractionOptions {
   double flat_curvature = 0;
   int max_points_per_ridge = 200000;
   int threads = 0;  // 0: all cores
-  // Set from another thread to stop early; extract_ridges then throws ridges::Cancelled.
-  const std::atomic<bool>* cancel = nullptr;
-  // Called with the stage name and the fraction done (0..1) of the whole extraction, possibly
-  // from several worker threads at once: it must be thread-safe and cheap.
-  std::function<void(const char* stage, double fraction)> progress;
 };
 
 }  // namespace ridges

@@ -1,11 +1,11 @@
 // The ridge function of one curvature at a point: phi_i = <grad_S k_i, t_i>, its surface gradient,
-// P_i and the point's class. phi's sign follows t_i, so a caller that walks along a ridge passes
-// the previous t_i to keep one orientation.
+// and P_i (which decides the point's class, classification.hpp). phi's sign follows t_i, so a
+// caller that walks along a ridge passes the previous t_i to keep one orientation.
 #pragma once
 
-#include "ridges/extract/ridge_types.hpp"
-#include "ridges/monge_jet.hpp"
-#include "ridges/surface.hpp"
+#include "ridges/extract/extraction_result.hpp"
+#include "ridges/surface/monge_jet.hpp"
+#include "ridges/surface/surface.hpp"
 
 namespace ridges {
 
@@ -20,7 +20,6 @@ struct RidgeJet {
   double P = 0;    // P1 for max ridges, P2 for min ridges
 
   double separation() const { return k - k_other; }  // k1 - k2 (>= 0) or k2 - k1 (<= 0)
-  PointClass point_class() const;
   // |phi| / |grad_S phi|: distance to the ridge to first order.
   double distance_estimate() const;
 };
@@ -28,11 +27,8 @@ struct RidgeJet {
 // The part that needs only the Monge jet at p: t, k, k_other, phi, P (grad_phi left zero).
 RidgeJet ridge_values(const MongeJet& m, Vec3 p, Curvature c, const Vec3* orient);
 
-// Full evaluation at p (on, or very near, the surface), grad_phi included, analytic from the
-// 4th-order Monge jet (see ridge_jet.cpp). False where the gradient of f vanishes; grad_phi is
-// zero at umbilics.
-bool evaluate_ridge_jet(const Surface& s, Vec3 p, Curvature c, const Vec3* orient, RidgeJet& out);
-// The same from a Monge jet already computed at p.
+// Full evaluation at p (on, or very near, the surface) from the Monge jet there, grad_phi
+// included, analytic from the 4th-order jet (see ridge_jet.cpp); grad_phi is zero at umbilics.
 RidgeJet ridge_jet(const MongeJet& m, Vec3 p, Curvature c, const Vec3* orient);
 
 }  // namespace ridges

@@ -4,13 +4,13 @@
 // domain boundary or another ridge, or where it degenerates.
 #pragma once
 
-#include <atomic>
 #include <optional>
 #include <vector>
 
-#include "ridges/extract/point_grid.hpp"
 #include "ridges/extract/ridge_jet.hpp"
 #include "ridges/extract/segment_index.hpp"
+#include "ridges/point_grid.hpp"
+#include "ridges/run_control.hpp"
 
 namespace ridges {
 
@@ -24,7 +24,6 @@ struct TraceSettings {
   double junction_radius = 0.001;  // another ridge closer than this ends the trace
   double flat_curvature = 0;       // |k1|, |k2| both below this: flat, the trace ends
   int max_points = 200000;
-  const std::atomic<bool>* cancel = nullptr;
 };
 
 // The umbilics a trace can end at, with a grid of their positions (cell = the snapping radius).
@@ -46,13 +45,14 @@ class UmbilicSet {
 class RidgeTracer {
  public:
   RidgeTracer(const Surface& s, const TraceSettings& settings, const UmbilicSet& umbilics,
-              const SegmentIndex& traced);
+              const SegmentIndex& traced, const RunControl& control = {});
 
   // Newton on phi from a point near the ridge; empty if it does not converge nearby.
   std::optional<RidgeJet> correct(Vec3 start, Vec3 orient) const;
 
   // Both ways from a ridge point; or, from an umbilic, one way along `direction`, the ridge then
-  // starting at the umbilic.
+  // starting at the umbilic. Fills points, k1, k2, residual and P; classify_ridges (in
+  // classification.hpp) adds the classes and measures.
   Ridge trace(const RidgeJet& seed, Vec3 direction, const Umbilic* from = nullptr) const;
 
  private:
@@ -69,10 +69,8 @@ class RidgeTracer {
   TraceSettings o_;
   const UmbilicSet& umbilics_;
   const SegmentIndex& traced_;
+  RunControl control_;
   Box domain_;
 };
-
-// Fills length, strength, sharpness (DESIGN.md section 6).
-void measure_ridge(Ridge& r, const std::vector<double>& sharpness_density, double diagonal);
 
 }  // namespace ridges

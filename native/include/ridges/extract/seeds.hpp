@@ -7,12 +7,12 @@
 //  - a full turn of grad_S k_i encloses a critical point of k_i (a ridge point), refined by Newton.
 #pragma once
 
-#include <atomic>
 #include <vector>
 
-#include "ridges/extract/ridge_types.hpp"
+#include "ridges/extract/extraction_result.hpp"
 #include "ridges/extract/surface_cells.hpp"
-#include "ridges/surface.hpp"
+#include "ridges/run_control.hpp"
+#include "ridges/surface/surface.hpp"
 
 namespace ridges {
 
@@ -23,7 +23,6 @@ struct SeedOptions {
   double gradient_floor = 0;
   double flat_curvature = 0;         // absolute: samples with |k1|, |k2| below it are skipped
   bool curvature[2] = {true, true};  // max, min
-  const std::atomic<bool>* cancel = nullptr;
 };
 
 // Two surface points between which phi of `curvature` changes sign, t aligned to `orient`.
@@ -47,6 +46,9 @@ struct SeedSet {
   long long ridge_everywhere[2] = {0, 0};  // samples where phi_i and its scale vanish together
 };
 
-SeedSet find_seeds(const Surface& s, const SurfaceCells& cells, const SeedOptions& options);
+// The seed stage (the lattice is in surface_loops.cpp, the Newton refinements in
+// seed_refinement.hpp). Seeds come in cell order, whatever the number of threads.
+SeedSet find_seeds(const Surface& s, const SurfaceCells& cells, const SeedOptions& options,
+                   const RunControl& control);
 
 }  // namespace ridges

@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "ridges/point_grid.hpp"
 #include "ridges/vec3.hpp"
 
 namespace ridges {
@@ -27,9 +28,6 @@ class SegmentIndex {
     Vec3 a, b;
     int ridge;
   };
-  std::int64_t key(std::int64_t i, std::int64_t j, std::int64_t k) const {
-    return (i * 73856093) ^ (j * 19349663) ^ (k * 83492791);
-  }
   double cell_;
   std::vector<Segment> segments_;
   std::unordered_multimap<std::int64_t, int> cells_;

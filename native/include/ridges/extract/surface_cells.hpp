@@ -3,10 +3,10 @@
 // percent of the cells.
 #pragma once
 
-#include <atomic>
 #include <vector>
 
-#include "ridges/surface.hpp"
+#include "ridges/run_control.hpp"
+#include "ridges/surface/surface.hpp"
 
 namespace ridges {
 
@@ -18,6 +18,6 @@ struct SurfaceCells {
 };
 
 // Throws ridges::Error ("no surface at this isovalue") when no cell holds the surface.
-SurfaceCells find_surface_cells(const Surface& s, const std::atomic<bool>* cancel = nullptr);
+SurfaceCells find_surface_cells(const Surface& s, const RunControl& control);
 
 }  // namespace ridges

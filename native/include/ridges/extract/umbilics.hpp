@@ -1,35 +1,39 @@
-// Umbilics (k1 = k2): Newton location, index, kind, and the ridge directions leaving them.
+// The umbilic stage: the candidate umbilics the seed loops found become classified umbilics
+// (merged, index, kind, ridge count) with the seeds of the ridges that leave each of them.
 #pragma once
 
-#include <optional>
 #include <vector>
 
-#include "ridges/extract/ridge_types.hpp"
-#include "ridges/surface.hpp"
+#include "ridges/extract/extraction_result.hpp"
+#include "ridges/extract/ridge_jet.hpp"
+#include "ridges/extract/ridge_tracer.hpp"
+#include "ridges/run_control.hpp"
+#include "ridges/surface/surface.hpp"
 
 namespace ridges {
 
-// Newton's method on the trace-free second fundamental form D = (S11 - S22, 2 S12), which
-// vanishes exactly at umbilics. In the principal frame D = (k1 - k2, 0) and, to first order,
-// dD/dx = (b0 - b2, 2 b1), dD/dy = (b1 - b3, 2 b2). Returns the umbilic if the iteration
-// converges (step below `tolerance`) within `max_travel` of the start.
-std::optional<Vec3> locate_umbilic(const Surface& s, Vec3 start, double max_travel,
-                                   double tolerance);
-
-// Index from the turning of t1 on a small loop of radius `radius`, the kind from the index and
-// the number of directions where the principal direction is radial, and the ridge count from
-// the discriminant of the cubic (DESIGN.md section 4).
-Umbilic classify_umbilic(const Surface& s, Vec3 position, double radius);
-
-// Where the ridges through an umbilic cross a small circle of radius `radius` around it: sign
-// changes of phi_i along the circle with t_i carried continuously (the index 1/2 of the line
-// field makes phi_i change sign an odd number of times: once per ridge). Each crossing is a seed
-// whose ridge leaves the umbilic outward.
-struct UmbilicRay {
-  Curvature curvature;
-  Vec3 point;   // on the surface, near the ridge
-  Vec3 orient;  // t_i there, for a consistent phi sign
+struct UmbilicOptions {
+  double merge_radius = 0;    // candidates closer than this are one umbilic
+  double radius = 0.02;       // ridges leave through a circle of this radius (= snapping radius)
+  double flat_curvature = 0;  // absolute: umbilics with |k| below it are flat-part noise
+  bool curvature[2] = {true, true};  // whose ridge seeds to make: max, min
+  TraceSettings trace;  // how the seeds are corrected onto their ridge (curvature set per ray)
 };
-std::vector<UmbilicRay> umbilic_rays(const Surface& s, Vec3 position, double radius);
+
+// Where one ridge leaves an umbilic: a corrected ridge point on the circle and the way out.
+struct UmbilicRaySeed {
+  Curvature curvature;
+  RidgeJet jet;
+  Vec3 direction;       // from the umbilic outward
+  std::size_t umbilic;  // index into UmbilicStageResult::umbilics
+};
+
+struct UmbilicStageResult {
+  std::vector<Umbilic> umbilics;     // in the candidates' order
+  std::vector<UmbilicRaySeed> rays;  // grouped by umbilic, in umbilic order
+};
+
+UmbilicStageResult find_umbilics(const Surface& s, const std::vector<Vec3>& candidates,
+                                 const UmbilicOptions& options, const RunControl& control);
 
 }  // namespace ridges

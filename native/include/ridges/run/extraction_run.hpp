@@ -1,46 +1,53 @@
-// One extraction from input to finished result, as every front end runs it: load the source,
-// extract, move the result to world coordinates, optionally mesh the isosurface, describe the
-// run for the JSON result. The CLI and the C ABI's jobs both call this.
+// One extraction from input to finished result, as every front end runs it: validate, load the
+// source, extract, place the result in the world, optionally mesh the isosurface. The CLI and
+// the C ABI's jobs both call this; output/ turns its result into files.
 #pragma once
 
-#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "ridges/box.hpp"
 #include "ridges/extract/extraction_options.hpp"
-#include "ridges/extract/ridge_types.hpp"
-#include "ridges/io/result_files.hpp"
-#include "ridges/sources/load_source.hpp"
-#include "ridges/sources/mesh_source.hpp"
-#include "ridges/sources/surface_mesh.hpp"
+#include "ridges/extract/extraction_result.hpp"
+#include "ridges/meshing/isosurface_mesh.hpp"
+#include "ridges/readers/load_source.hpp"
+#include "ridges/readers/mesh_files.hpp"
+#include "ridges/run/placement.hpp"
+#include "ridges/run_control.hpp"
 
 namespace ridges {
 
 struct RunRequest {
-  SourceSpec spec;                   // a file or a polynomial; for `mesh`, its resolution etc.
-  std::optional<TriangleMesh> mesh;  // an in-memory mesh (world coordinates) instead of spec.path
-  ExtractionOptions options;         // options.cancel and options.progress are honoured
+  SourceSpec spec;                     // a file or a polynomial; for `mesh`, its resolution etc.
+  std::optional<TriangleMesh> mesh;    // an in-memory mesh instead of spec.path
+  std::optional<Placement> placement;  // the caller's world matrix (placement.hpp)
+  ExtractionOptions options;
   std::optional<double> flat_curvature;  // unset: the source's suggestion
-  bool surface_mesh = false;             // also mesh the isosurface (world coordinates)
+  bool surface_mesh = false;             // also mesh the isosurface
+};
+
+// What was extracted from, as the JSON result's "source" describes it.
+struct SourceInfo {
+  std::string kind;  // polynomial, bspline-model, vdb, mesh, points, nrrd, nifti, raw
+  double iso = 0;
+  Interior interior = Interior::Below;
+  std::string path, grid, polynomial;  // as given (empty when not)
+  std::optional<Box> box;              // a polynomial's box
 };
 
 struct RunResult {
   ExtractionResult result;             // in world coordinates
-  std::vector<std::string> notices;    // the source's notices, then the extraction's notes
   std::optional<SurfaceMesh> surface;  // when asked for, in world coordinates
-  Json source;                         // the JSON result's "source" and "parameters"
-  Json parameters;
+  std::vector<std::string> notices;    // the source's notices, then the extraction's notes
+  SourceInfo source;
+  Box domain;                    // the field's domain, in field coordinates
+  RigidMotion world_from_field;  // the source's own frame
+  ExtractionOptions options;     // as used (flat_curvature resolved)
 };
 
-// Throws ridges::Error for bad input and ridges::Cancelled when options.cancel is set.
-RunResult run_extraction(const RunRequest& request);
-
-// The JSON result document (DESIGN.md section 6).
-Json run_result_json(const RunResult& run);
-
-// Sample spacing for the isosurface mesh: the knot spacing (a polynomial's single patch:
-// diagonal / 128).
-double surface_mesh_spacing(const BSplineField& field);
+// Throws ridges::Error for bad input and ridges::Cancelled through `control`, whose progress
+// runs over loading (0..0.1), extraction and the optional isosurface (the last 0.1).
+RunResult run_extraction(const RunRequest& request, const RunControl& control = {});
 
 }  // namespace ridges

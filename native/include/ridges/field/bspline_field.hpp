@@ -1,0 +1,54 @@
+// Tensor-product trivariate B-spline f(x, y, z) = sum c_ijk N_i(x) N_j(y) N_k(z): evaluation of the
+// value and all partials to order 4, and Bezier extraction of its knot-span cells.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "ridges/box.hpp"
+#include "ridges/field/coefficient_source.hpp"
+#include "ridges/field/field_jet.hpp"
+#include "ridges/field/knot_vector.hpp"
+
+namespace ridges {
+
+inline constexpr int kMinFieldDegree = 3;
+inline constexpr int kDefaultFieldDegree = 5;
+
+// One knot-span cell as a trivariate Bezier patch on `box`: coefficients x fastest,
+// (degree[0]+1) * (degree[1]+1) * (degree[2]+1) of them. Their range bounds f on the cell.
+struct BezierCell {
+  Index3 degree{};
+  Box box;
+  std::vector<double> coefficients;
+  double min = 0, max = 0;
+};
+
+class BSplineField {
+ public:
+  // Throws ridges::Error when a degree is outside kMinFieldDegree..kMaxDegree or the coefficient
+  // count of an axis does not match its knot vector.
+  BSplineField(std::array<KnotVector, 3> knots,
+               std::shared_ptr<const CoefficientSource> coefficients);
+
+  const KnotVector& knots(int axis) const { return knots_[axis]; }
+  Index3 degree() const;
+  const CoefficientSource& coefficients() const { return *coefficients_; }
+  Box domain() const { return domain_; }
+
+  // Value and partials up to max_order (<= 4; higher slots are left 0) at p, which must lie in
+  // domain() (a point outside is evaluated at its nearest cell's polynomial).
+  FieldJet evaluate(Vec3 p, int max_order = 4) const;
+  double value(Vec3 p) const { return evaluate(p, 0).value(); }
+
+  Index3 num_cells() const;
+  BezierCell bezier_cell(Index3 cell) const;
+
+ private:
+  std::array<KnotVector, 3> knots_;
+  std::shared_ptr<const CoefficientSource> coefficients_;
+  Box domain_;
+};
+
+}  // namespace ridges

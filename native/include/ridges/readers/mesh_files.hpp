@@ -1,0 +1,23 @@
+// Mesh and point files in: OBJ, PLY (ascii and binary), OFF, STL through assimp; XYZ text.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ridges/vec3.hpp"
+
+namespace ridges {
+
+struct TriangleMesh {
+  std::vector<float> xyz;           // 3 per vertex, world coordinates
+  std::vector<std::int32_t> faces;  // 3 per triangle, indices into the vertices
+};
+
+// Vertices at the same position are welded (readers split them at UV seams and hard edges).
+// Throws ridges::Error.
+TriangleMesh read_mesh_file(const std::string& path);
+// XYZ text files (x y z [nx ny nz] per line), or the vertices of a PLY.
+std::vector<Vec3> read_point_file(const std::string& path);
+
+}  // namespace ridges

@@ -1,0 +1,23 @@
+// Meshes and point clouds as surfaces: a distance field (OpenVDB mesh-to-volume, or particles to
+// a level set) sampled at a resolution, smoothed, whose isosurface approximates the input.
+#pragma once
+
+#include <vector>
+
+#include "ridges/readers/load_source.hpp"
+#include "ridges/readers/mesh_files.hpp"
+#include "ridges/run_control.hpp"
+
+namespace ridges {
+
+// Closed manifold meshes give a signed level set (interior below, iso 0). Open or non-manifold
+// meshes give an unsigned distance with the isovalue offset by (1 + passes) voxels, and a
+// notice. Throws for an empty mesh, NaN vertices, bad indices, or a resolution whose memory
+// estimate exceeds the machine's; ridges::Cancelled through `control`.
+LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
+                             const RunControl& control = {});
+// A union of spheres of twice the mean point spacing.
+LoadedSource points_to_surface(const std::vector<Vec3>& points, const SourceSpec& spec,
+                               const RunControl& control = {});
+
+}  // namespace ridges

@@ -1,0 +1,168 @@
+#include "ridges/field/bspline_field.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "ridges/error.hpp"
+
+namespace ridges {
+
+namespace {
+constexpr int kMaxOrder = KnotVector::kMaxDerivative;
+constexpr int kOrder = kMaxDegree + 1;  // largest number of basis functions acting on a span
+}  // namespace
+
+BSplineField::BSplineField(std::array<KnotVector, 3> knots,
+                           std::shared_ptr<const CoefficientSource> coefficients)
+    : knots_(std::move(knots)), coefficients_(std::move(coefficients)) {
+  static const char* const axes[] = {"x", "y", "z"};
+  if (!coefficients_) throw Error("B-spline field has no coefficients");
+  const Index3 n = coefficients_->size();
+  for (int a = 0; a < 3; ++a) {
+    const int p = knots_[a].degree();
+    if (p < kMinFieldDegree || p > kMaxDegree)
+      throw Error(std::string("B-spline degree ") + std::to_string(p) + " along " + axes[a] +
+                  " is out of range " + std::to_string(kMinFieldDegree) + ".." +
+                  std::to_string(kMaxDegree));
+    if (knots_[a].num_coefficients() != n[a])
+      throw Error(std::string("knot vector along ") + axes[a] + " expects " +
+                  std::to_string(knots_[a].num_coefficients()) + " coefficients, the grid has " +
+                  std::to_string(n[a]));
+    domain_.lo[a] = knots_[a].lo();
+    domain_.hi[a] = knots_[a].hi();
+  }
+}
+
+Index3 BSplineField::degree() const {
+  return {knots_[0].degree(), knots_[1].degree(), knots_[2].degree()};
+}
+
+Index3 BSplineField::num_cells() const {
+  return {knots_[0].num_cells(), knots_[1].num_cells(), knots_[2].num_cells()};
+}
+
+namespace {
+
+// Contracts the coefficient block c (NX x NY x NZ, x fastest) with the per-axis basis
+// derivatives, one axis at a time, keeping only orders a + b + c <= mo. Compile-time sizes let
+// the compiler unroll and vectorise the common cases; 0 means "size known only at run time".
+template <int NXc, int NYc, int NZc>
+void contract(const double* c, const double (*basis)[(kMaxOrder + 1) * kOrder], int mo, int nx_rt,
+              int ny_rt, int nz_rt, FieldJet& jet) {
+  const int nx = NXc ? NXc : nx_rt, ny = NYc ? NYc : ny_rt, nz = NZc ? NZc : nz_rt;
+  double t1[(kMaxOrder + 1) * kOrder * kOrder];  // [a][k][j]
+  for (int a = 0; a <= mo; ++a) {
+    const double* bx = basis[0] + a * nx;
+    for (int kj = 0; kj < nz * ny; ++kj) {
+      const double* row = c + nx * kj;
+      double s = 0;
+      for (int i = 0; i < nx; ++i) s += row[i] * bx[i];
+      t1[a * nz * ny + kj] = s;
+    }
+  }
+  double t2[(kMaxOrder + 1) * (kMaxOrder + 1) * kOrder];  // [a][b][k]
+  for (int a = 0; a <= mo; ++a)
+    for (int b = 0; a + b <= mo; ++b) {
+      const double* by = basis[1] + b * ny;
+      for (int k = 0; k < nz; ++k) {
+        const double* row = t1 + (a * nz + k) * ny;
+        double s = 0;
+        for (int j = 0; j < ny; ++j) s += row[j] * by[j];
+        t2[(a * (kMaxOrder + 1) + b) * kOrder + k] = s;
+      }
+    }
+  for (int a = 0; a <= mo; ++a)
+    for (int b = 0; a + b <= mo; ++b) {
+      const double* row = t2 + (a * (kMaxOrder + 1) + b) * kOrder;
+      for (int cz = 0; a + b + cz <= mo; ++cz) {
+        const double* bz = basis[2] + cz * nz;
+        double s = 0;
+        for (int k = 0; k < nz; ++k) s += row[k] * bz[k];
+        jet(a, b, cz) = s;
+      }
+    }
+}
+
+}  // namespace
+
+FieldJet BSplineField::evaluate(Vec3 p, int max_order) const {
+  const int mo = std::clamp(max_order, 0, kMaxOrder);
+  const int px = knots_[0].degree(), py = knots_[1].degree(), pz = knots_[2].degree();
+  const int nx = px + 1, ny = py + 1, nz = pz + 1;
+
+  // Basis functions and derivatives per axis: basis[a][k * (p+1) + j].
+  double basis[3][(kMaxOrder + 1) * kOrder];
+  Index3 first;
+  for (int a = 0; a < 3; ++a) {
+    const KnotVector& kv = knots_[a];
+    const int cell = kv.find_cell(p[a]);
+    kv.basis_derivatives(cell, p[a], mo, basis[a]);
+    first[a] = kv.cell_span(cell) - kv.degree();
+  }
+  double c[kOrder * kOrder * kOrder];
+  coefficients_->gather(first, {nx, ny, nz}, c);
+
+  FieldJet jet;
+  if (px == py && py == pz) {
+    switch (px) {
+      case 3:
+        contract<4, 4, 4>(c, basis, mo, nx, ny, nz, jet);
+        return jet;
+      case 4:
+        contract<5, 5, 5>(c, basis, mo, nx, ny, nz, jet);
+        return jet;
+      case 5:
+        contract<6, 6, 6>(c, basis, mo, nx, ny, nz, jet);
+        return jet;
+      default:
+        break;
+    }
+  }
+  contract<0, 0, 0>(c, basis, mo, nx, ny, nz, jet);
+  return jet;
+}
+
+BezierCell BSplineField::bezier_cell(Index3 cell) const {
+  BezierCell out;
+  std::vector<double> extraction[3];
+  Index3 first, n;
+  for (int a = 0; a < 3; ++a) {
+    const KnotVector& kv = knots_[a];
+    if (cell[a] < 0 || cell[a] >= kv.num_cells())
+      throw Error("cell index " + std::to_string(cell[a]) + " is out of range");
+    const int span = kv.cell_span(cell[a]);
+    extraction[a] = kv.bezier_extraction(span);
+    out.degree[a] = kv.degree();
+    out.box.lo[a] = kv.knots()[span];
+    out.box.hi[a] = kv.knots()[span + 1];
+    first[a] = span - kv.degree();
+    n[a] = kv.degree() + 1;
+  }
+  std::vector<double> c(static_cast<std::size_t>(n[0]) * n[1] * n[2]);
+  coefficients_->gather(first, n, c.data());
+
+  // Apply the per-axis extraction matrices one axis at a time (in place through a scratch copy).
+  std::vector<double> scratch(c.size());
+  auto apply = [&](int axis) {
+    const int stride = axis == 0 ? 1 : (axis == 1 ? n[0] : n[0] * n[1]);
+    const int len = n[axis];
+    const std::vector<double>& m = extraction[axis];
+    for (std::size_t idx = 0; idx < c.size(); ++idx) {
+      const int along = static_cast<int>(idx / stride) % len;
+      const std::size_t base = idx - static_cast<std::size_t>(along) * stride;
+      double s = 0;
+      for (int i = 0; i < len; ++i)
+        s += m[along * len + i] * c[base + static_cast<std::size_t>(i) * stride];
+      scratch[idx] = s;
+    }
+    c.swap(scratch);
+  };
+  for (int a = 0; a < 3; ++a) apply(a);
+  out.coefficients = std::move(c);
+  const auto [lo, hi] = std::minmax_element(out.coefficients.begin(), out.coefficients.end());
+  out.min = *lo;
+  out.max = *hi;
+  return out;
+}
+
+}  // namespace ridges

@@ -1,0 +1,50 @@
+#include "ridges/readers/convert.hpp"
+
+#include <filesystem>
+
+#include "mesh_grids.hpp"
+#include "ridges/error.hpp"
+#include "ridges/readers/file_type.hpp"
+#include "ridges/readers/vdb_source.hpp"
+#include "ridges/readers/volume_files.hpp"
+#include "vdb_files.hpp"
+
+namespace ridges {
+
+std::vector<std::string> convert_to_vdb(const SourceSpec& in, const std::string& output,
+                                        const RunControl& control) {
+  if (file_extension(output) != ".vdb") throw Error(output + ": the output must be a .vdb file");
+  if (in.path.empty()) throw Error("convert needs an input file");
+  if (!std::filesystem::exists(in.path)) throw Error(in.path + ": no such file");
+  MeshGrid g;
+  switch (file_type(in.path)) {
+    case FileType::Nrrd:
+      write_volume_vdb(read_nrrd(in.path), output, "density", false);
+      return {};
+    case FileType::Nifti:
+      write_volume_vdb(read_nifti(in.path), output, "density", false);
+      return {};
+    case FileType::Raw:
+      write_volume_vdb(read_raw(in.path, in.raw), output, "density", false);
+      return {};
+    case FileType::Points:
+      g = points_level_set(read_point_file(in.path), in, control);
+      break;
+    case FileType::Mesh: {
+      TriangleMesh mesh = read_mesh_file(in.path);
+      g = mesh.faces.empty() ? points_level_set(read_point_file(in.path), in, control)
+                             : mesh_level_set(mesh, in, control);
+      break;
+    }
+    default:
+      throw Error(in.path +
+                  ": convert reads volumes (.nrrd .nhdr .nii .nii.gz .raw), meshes "
+                  "(.obj .ply .off .stl) and point clouds (.xyz)");
+  }
+  g.grid->setName("surface");
+  g.grid->setGridClass(openvdb::GRID_LEVEL_SET);
+  write_vdb_grid(g.grid, output);
+  return g.notices;
+}
+
+}  // namespace ridges

@@ -1,0 +1,92 @@
+#include "ridges/readers/load_source.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "ridges/error.hpp"
+#include "ridges/field/bspline_model_file.hpp"
+#include "ridges/field/polynomial_field.hpp"
+#include "ridges/readers/file_type.hpp"
+#include "ridges/readers/mesh_source.hpp"
+#include "ridges/readers/source_defaults.hpp"
+#include "ridges/readers/vdb_source.hpp"
+#include "ridges/readers/volume_files.hpp"
+
+namespace ridges {
+
+namespace {
+
+// A density volume: interior above; without --iso, the middle of the value range.
+LoadedSource volume_source(VolumeData&& v, const SourceSpec& spec, const std::string& kind) {
+  LoadedSource out;
+  out.kind = kind;
+  out.world_from_field = v.world_from_grid;
+  out.surface.interior = spec.interior.value_or(source_defaults(SourceKind::Volume).interior);
+  if (spec.iso) {
+    out.surface.iso = *spec.iso;
+  } else {
+    const auto [lo, hi] = std::minmax_element(v.grid.values.begin(), v.grid.values.end());
+    out.surface.iso = 0.5 * (*lo + *hi);
+    out.notices.push_back("no --iso given: using the middle of the value range, " +
+                          std::to_string(out.surface.iso));
+  }
+  out.surface.field = std::make_shared<BSplineField>(make_grid_field(v.grid, spec.degree));
+  return out;
+}
+
+}  // namespace
+
+LoadedSource load_source(const SourceSpec& spec, const RunControl& control) {
+  if (spec.iso && !std::isfinite(*spec.iso)) throw Error("the isovalue is not finite");
+  const bool has_file = !spec.path.empty(), has_polynomial = !spec.polynomial.empty();
+  if (has_file == has_polynomial)
+    throw Error("give exactly one source: a file, or --polynomial EXPR --box ...");
+  if (has_polynomial) {
+    if (!spec.box)
+      throw Error("a polynomial source needs a box (--box XMIN XMAX YMIN YMAX ZMIN ZMAX)");
+    LoadedSource out;
+    out.surface.field = std::make_shared<BSplineField>(
+        make_polynomial_field(parse_polynomial(spec.polynomial), *spec.box));
+    out.surface.iso = spec.iso.value_or(0.0);
+    out.surface.interior = spec.interior.value_or(source_defaults(SourceKind::Polynomial).interior);
+    out.kind = "polynomial";
+    return out;
+  }
+  if (!std::filesystem::exists(spec.path)) throw Error(spec.path + ": no such file");
+  if (std::filesystem::is_directory(spec.path)) throw Error(spec.path + ": is a folder");
+  switch (file_type(spec.path)) {
+    case FileType::BSplineModel: {
+      BSplineModel model = read_bspline_model(spec.path);
+      LoadedSource out;
+      out.surface.field = std::make_shared<BSplineField>(std::move(model.field));
+      out.surface.iso = spec.iso.value_or(0.0);
+      out.surface.interior = spec.interior.value_or(
+          model.interior.value_or(source_defaults(SourceKind::BSplineModel).interior));
+      out.kind = "bspline-model";
+      return out;
+    }
+    case FileType::Vdb:
+      return load_vdb(spec.path, spec);
+    case FileType::Nrrd:
+      return volume_source(read_nrrd(spec.path), spec, "nrrd");
+    case FileType::Nifti:
+      return volume_source(read_nifti(spec.path), spec, "nifti");
+    case FileType::Raw:
+      return volume_source(read_raw(spec.path, spec.raw), spec, "raw");
+    case FileType::Points:
+      return points_to_surface(read_point_file(spec.path), spec, control);
+    case FileType::Mesh: {
+      TriangleMesh mesh = read_mesh_file(spec.path);
+      if (mesh.faces.empty() && file_extension(spec.path) == ".ply")
+        return points_to_surface(read_point_file(spec.path), spec, control);
+      return mesh_to_surface(mesh, spec, control);
+    }
+    case FileType::Unknown:
+      break;
+  }
+  throw Error(spec.path + ": unsupported file type '" + file_extension(spec.path) +
+              "' (supported: " + supported_extensions() + ")");
+}
+
+}  // namespace ridges

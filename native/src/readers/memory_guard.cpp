@@ -1,0 +1,37 @@
+#include "memory_guard.hpp"
+
+#include <unistd.h>
+
+#include <sstream>
+
+#include "ridges/error.hpp"
+
+namespace ridges {
+
+namespace {
+
+double physical_memory_bytes() {
+  return static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+}
+
+std::string gigabytes(double bytes) {
+  std::ostringstream s;
+  s.precision(3);
+  s << bytes / (1024.0 * 1024 * 1024) << " GB";
+  return s.str();
+}
+
+}  // namespace
+
+double narrow_band_bytes(double area, double voxel, double band_voxels) {
+  return 48.0 * area / (voxel * voxel) * band_voxels * 1.3;
+}
+
+void check_memory(double bytes, const std::string& what, const std::string& remedy) {
+  const double available = 0.8 * physical_memory_bytes();
+  if (bytes > available)
+    throw Error(what + ": at this resolution the distance field needs about " + gigabytes(bytes) +
+                ", more than this machine has (" + gigabytes(available) + " usable); " + remedy);
+}
+
+}  // namespace ridges

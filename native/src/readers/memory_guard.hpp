@@ -1,0 +1,16 @@
+// Refusing up front what would not fit in memory, with a message that says what to lower.
+#pragma once
+
+#include <string>
+
+namespace ridges {
+
+// Throws ridges::Error when `bytes` exceeds 80 % of the machine's memory; `what` names the
+// input, `remedy` the option to lower.
+void check_memory(double bytes, const std::string& what, const std::string& remedy);
+
+// A narrow band of `band_voxels` voxels of size `voxel` around a surface of `area`: ~48 bytes
+// per voxel (the float tree, the dilated candidate mask and the cell list).
+double narrow_band_bytes(double area, double voxel, double band_voxels);
+
+}  // namespace ridges

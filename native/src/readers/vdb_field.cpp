@@ -1,0 +1,40 @@
+#include "vdb_field.hpp"
+
+#include "ridges/error.hpp"
+#include "ridges/field/dense_grid.hpp"
+#include "vdb_coefficients.hpp"
+
+namespace ridges {
+
+template <typename GridT>
+LoadedSource vdb_grid_source(typename GridT::ConstPtr grid, int degree) {
+  const openvdb::math::Transform& xform = grid->transform();
+  if (!xform.isLinear()) throw Error("the VDB grid's transform is not linear; not supported");
+  const openvdb::Mat4d m = xform.baseMap()->getAffineMap()->getMat4();
+  // OpenVDB maps row vectors: world = ijk * m. As columns: world = A ijk + t.
+  double A[3][3];
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) A[r][c] = m(c, r);
+  LoadedSource out;
+  Vec3 scale;
+  split_rotation_scale(A, out.world_from_field.R, scale);
+  out.world_from_field.t = {m(3, 0), m(3, 1), m(3, 2)};
+
+  const openvdb::CoordBBox active = grid->evalActiveVoxelBoundingBox();
+  if (active.empty()) throw Error("the VDB grid has no active voxels");
+  // Pad by the degree so the domain reaches past the active region into the background.
+  const int pad = degree + 2;
+  const openvdb::Coord offset = active.min() - openvdb::Coord(pad);
+  const openvdb::Coord dim = active.dim() + openvdb::Coord(2 * pad);
+  auto coefficients =
+      std::make_shared<VdbCoefficients<GridT>>(grid, offset, Index3{dim.x(), dim.y(), dim.z()});
+  const Vec3 origin{scale.x * offset.x(), scale.y * offset.y(), scale.z * offset.z()};
+  out.surface.field =
+      std::make_shared<BSplineField>(make_uniform_field(coefficients, scale, origin, degree));
+  return out;
+}
+
+template LoadedSource vdb_grid_source<openvdb::FloatGrid>(openvdb::FloatGrid::ConstPtr, int);
+template LoadedSource vdb_grid_source<openvdb::DoubleGrid>(openvdb::DoubleGrid::ConstPtr, int);
+
+}  // namespace ridges

@@ -1,0 +1,145 @@
+#include "ridges/readers/vdb_source.hpp"
+
+#include <openvdb/openvdb.h>
+
+#include <filesystem>
+#include <mutex>
+
+#include "ridges/error.hpp"
+#include "ridges/readers/source_defaults.hpp"
+#include "vdb_field.hpp"
+#include "vdb_files.hpp"
+
+namespace ridges {
+
+namespace {
+
+std::string class_name(openvdb::GridClass c) {
+  switch (c) {
+    case openvdb::GRID_LEVEL_SET:
+      return "level set";
+    case openvdb::GRID_FOG_VOLUME:
+      return "fog volume";
+    case openvdb::GRID_STAGGERED:
+      return "staggered";
+    default:
+      return "unknown";
+  }
+}
+
+bool is_scalar_type(const std::string& t) {
+  return t == "float" || t == "double" || t == "int32" || t == "int64" || t == "half";
+}
+
+template <typename SrcGrid>
+openvdb::DoubleGrid::Ptr to_double(const SrcGrid& src) {
+  auto out = openvdb::DoubleGrid::create(static_cast<double>(src.background()));
+  out->setTransform(src.transform().copy());
+  out->setGridClass(src.getGridClass());
+  auto acc = out->getAccessor();
+  for (auto it = src.cbeginValueOn(); it; ++it) {
+    if (it.isVoxelValue()) {
+      acc.setValue(it.getCoord(), static_cast<double>(*it));
+    } else {
+      openvdb::CoordBBox box;
+      it.getBoundingBox(box);
+      out->fill(box, static_cast<double>(*it), true);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<VdbGridInfo> list_vdb_grids(const std::string& path) {
+  initialize_openvdb();
+  if (!std::filesystem::exists(path)) throw Error(path + ": no such file");
+  std::vector<VdbGridInfo> out;
+  try {
+    openvdb::io::File file(path);
+    file.open(false);
+    openvdb::GridPtrVecPtr grids = file.readAllGridMetadata();
+    for (const openvdb::GridBase::Ptr& g : *grids)
+      out.push_back({g->getName(), g->valueType(), class_name(g->getGridClass())});
+    file.close();
+  } catch (const openvdb::Exception& e) {
+    throw Error(path + ": not a readable VDB file (" + e.what() + ")");
+  }
+  return out;
+}
+
+LoadedSource load_vdb(const std::string& path, const SourceSpec& spec) {
+  const std::vector<VdbGridInfo> grids = list_vdb_grids(path);
+  auto describe = [&] {
+    std::string s;
+    for (const VdbGridInfo& g : grids)
+      s += (s.empty() ? "" : ", ") + g.name + " (" + g.type + ", " + g.grid_class + ")";
+    return s.empty() ? std::string("none") : s;
+  };
+  const VdbGridInfo* chosen = nullptr;
+  for (const VdbGridInfo& g : grids)
+    if (spec.grid.empty() ? is_scalar_type(g.type) : g.name == spec.grid) {
+      chosen = &g;
+      break;
+    }
+  if (!chosen)
+    throw Error(
+        path + ": " +
+        (spec.grid.empty() ? std::string("no scalar grid") : "no grid named '" + spec.grid + "'") +
+        "; the file has: " + describe());
+  if (!is_scalar_type(chosen->type))
+    throw Error(path + ": grid '" + chosen->name + "' holds " + chosen->type +
+                " values; only scalar grids (float, double, int32, int64) describe a surface");
+
+  openvdb::GridBase::Ptr base;
+  try {
+    openvdb::io::File file(path);
+    file.open(false);
+    base = file.readGrid(chosen->name);
+    file.close();
+  } catch (const openvdb::Exception& e) {
+    throw Error(path + ": cannot read grid '" + chosen->name + "' (" + e.what() + ")");
+  }
+  LoadedSource out;
+  const bool level_set = base->getGridClass() == openvdb::GRID_LEVEL_SET;
+  double max_value = 0;
+  bool any = false;
+  auto note_max = [&](double v) {
+    max_value = any ? std::max(max_value, v) : v;
+    any = true;
+  };
+  if (auto f = openvdb::gridPtrCast<openvdb::FloatGrid>(base)) {
+    for (auto it = f->cbeginValueOn(); it; ++it) note_max(*it);
+    out = vdb_grid_source<openvdb::FloatGrid>(f, spec.degree);
+  } else if (auto d = openvdb::gridPtrCast<openvdb::DoubleGrid>(base)) {
+    for (auto it = d->cbeginValueOn(); it; ++it) note_max(*it);
+    out = vdb_grid_source<openvdb::DoubleGrid>(d, spec.degree);
+  } else {
+    openvdb::DoubleGrid::Ptr converted;
+    if (auto i = openvdb::gridPtrCast<openvdb::Int32Grid>(base))
+      converted = to_double(*i);
+    else if (auto l = openvdb::gridPtrCast<openvdb::Int64Grid>(base))
+      converted = to_double(*l);
+    else
+      throw Error(path + ": grid '" + chosen->name + "' of type " + chosen->type +
+                  " is not supported");
+    for (auto it = converted->cbeginValueOn(); it; ++it) note_max(*it);
+    out = vdb_grid_source<openvdb::DoubleGrid>(converted, spec.degree);
+  }
+  out.kind = "vdb";
+  if (level_set) {
+    out.surface.interior =
+        spec.interior.value_or(source_defaults(SourceKind::VdbLevelSet).interior);
+    out.surface.iso = spec.iso.value_or(0.0);
+  } else {
+    out.surface.interior = spec.interior.value_or(source_defaults(SourceKind::VdbFog).interior);
+    out.surface.iso = spec.iso.value_or(0.5 * max_value);
+    if (!spec.iso)
+      out.notices.push_back("grid '" + chosen->name + "' is not a level set: isovalue " +
+                            std::to_string(out.surface.iso) +
+                            " (half its largest value) used; set it with --iso");
+  }
+  return out;
+}
+
+}  // namespace ridges

@@ -1,0 +1,254 @@
+#include "ridges/readers/volume_files.hpp"
+
+#include <nifti/nifti1_io.h>
+#include <openvdb/openvdb.h>
+#include <teem/nrrd.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <mutex>
+
+#include "ridges/error.hpp"
+#include "vdb_files.hpp"
+
+namespace ridges {
+
+namespace {
+
+void require_file(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw Error(path + ": no such file");
+}
+
+// Columns of A are the world vectors of one voxel step along each axis.
+void set_axes(VolumeData& v, const double A[3][3], Vec3 origin) {
+  Vec3 scale;
+  split_rotation_scale(A, v.world_from_grid.R, scale);
+  v.grid.spacing = scale;
+  // The grid's own frame: origin in it is R^T origin_world, world = R x + 0.
+  Vec3 o;
+  for (int i = 0; i < 3; ++i)
+    o[i] = v.world_from_grid.R[0][i] * origin.x + v.world_from_grid.R[1][i] * origin.y +
+           v.world_from_grid.R[2][i] * origin.z;
+  v.grid.origin = o;
+}
+
+}  // namespace
+
+VolumeData read_nrrd(const std::string& path) {
+  require_file(path);
+  std::unique_ptr<Nrrd, Nrrd* (*)(Nrrd*)> nrrd(nrrdNew(), nrrdNuke);
+  if (nrrdLoad(nrrd.get(), path.c_str(), nullptr)) {
+    char* err = biffGetDone(NRRD);
+    std::string message = err ? err : "unknown error";
+    free(err);
+    while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
+      message.pop_back();
+    throw Error(path + ": cannot read NRRD (" + message + ")");
+  }
+  Nrrd* n = nrrd.get();
+  // A leading axis of size 1 (a "channel") is allowed.
+  int first = 0;
+  if (n->dim == 4 && n->axis[0].size == 1) first = 1;
+  if (n->dim - first != 3)
+    throw Error(path + ": a volume needs 3 axes, this NRRD has " + std::to_string(n->dim));
+  if (n->type == nrrdTypeBlock || n->type == nrrdTypeUnknown)
+    throw Error(path + ": unsupported NRRD voxel type");
+  VolumeData v;
+  double A[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  Vec3 origin{0, 0, 0};
+  for (int a = 0; a < 3; ++a) {
+    const NrrdAxisInfo& ax = n->axis[first + a];
+    v.grid.size[a] = static_cast<int>(ax.size);
+    if (n->spaceDim == 3 && std::isfinite(ax.spaceDirection[0])) {
+      for (int r = 0; r < 3; ++r) A[r][a] = ax.spaceDirection[r];
+    } else {
+      const double s = std::isfinite(ax.spacing) && ax.spacing > 0 ? ax.spacing : 1.0;
+      for (int r = 0; r < 3; ++r) A[r][a] = r == a ? s : 0.0;
+    }
+  }
+  if (n->spaceDim == 3 && std::isfinite(n->spaceOrigin[0]))
+    origin = {n->spaceOrigin[0], n->spaceOrigin[1], n->spaceOrigin[2]};
+  set_axes(v, A, origin);
+  const std::size_t count =
+      static_cast<std::size_t>(v.grid.size[0]) * v.grid.size[1] * v.grid.size[2];
+  v.grid.values.resize(count);
+  for (std::size_t i = 0; i < count; ++i) v.grid.values[i] = nrrdDLookup[n->type](n->data, i);
+  return v;
+}
+
+VolumeData read_nifti(const std::string& path) {
+  require_file(path);
+  std::unique_ptr<nifti_image, void (*)(nifti_image*)> img(nifti_image_read(path.c_str(), 1),
+                                                           nifti_image_free);
+  if (!img || !img->data) throw Error(path + ": cannot read NIfTI image");
+  const nifti_image* im = img.get();
+  if (im->ndim < 3 || (im->ndim > 3 && im->nt > 1))
+    throw Error(path + ": a volume needs 3 dimensions (this image has " + std::to_string(im->ndim) +
+                ")");
+  VolumeData v;
+  v.grid.size = {im->nx, im->ny, im->nz};
+  // The voxel-to-world affine: sform if set, else qform, else the voxel sizes.
+  const mat44& m = im->sform_code > 0 ? im->sto_xyz : im->qto_xyz;
+  double A[3][3];
+  Vec3 origin;
+  if (im->sform_code > 0 || im->qform_code > 0) {
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) A[r][c] = m.m[r][c];
+      origin[r] = m.m[r][3];
+    }
+  } else {
+    const double d[3] = {im->dx > 0 ? im->dx : 1.0, im->dy > 0 ? im->dy : 1.0,
+                         im->dz > 0 ? im->dz : 1.0};
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) A[r][c] = r == c ? d[r] : 0.0;
+    origin = {0, 0, 0};
+  }
+  set_axes(v, A, origin);
+  const std::size_t count = static_cast<std::size_t>(im->nx) * im->ny * im->nz;
+  v.grid.values.resize(count);
+  const double slope = im->scl_slope != 0 && std::isfinite(im->scl_slope) ? im->scl_slope : 1.0;
+  const double inter = std::isfinite(im->scl_inter) ? im->scl_inter : 0.0;
+  const void* data = im->data;
+  for (std::size_t i = 0; i < count; ++i) {
+    double x;
+    switch (im->datatype) {
+      case DT_UINT8:
+        x = static_cast<const std::uint8_t*>(data)[i];
+        break;
+      case DT_INT8:
+        x = static_cast<const std::int8_t*>(data)[i];
+        break;
+      case DT_INT16:
+        x = static_cast<const std::int16_t*>(data)[i];
+        break;
+      case DT_UINT16:
+        x = static_cast<const std::uint16_t*>(data)[i];
+        break;
+      case DT_INT32:
+        x = static_cast<const std::int32_t*>(data)[i];
+        break;
+      case DT_UINT32:
+        x = static_cast<const std::uint32_t*>(data)[i];
+        break;
+      case DT_FLOAT32:
+        x = static_cast<const float*>(data)[i];
+        break;
+      case DT_FLOAT64:
+        x = static_cast<const double*>(data)[i];
+        break;
+      default:
+        throw Error(path + ": unsupported NIfTI data type " + std::to_string(im->datatype));
+    }
+    v.grid.values[i] = slope * x + inter;
+  }
+  return v;
+}
+
+VolumeData read_raw(const std::string& path, const RawSpec& spec) {
+  require_file(path);
+  static const std::pair<const char*, int> types[] = {{"int8", 1},    {"uint8", 1},  {"int16", 2},
+                                                      {"uint16", 2},  {"int32", 4},  {"uint32", 4},
+                                                      {"float32", 4}, {"float64", 8}};
+  int bytes = 0, kind = -1;  // kind: index into types, resolved once for the whole volume
+  for (int i = 0; i < 8; ++i)
+    if (spec.type == types[i].first) {
+      bytes = types[i].second;
+      kind = i;
+    }
+  if (!bytes)
+    throw Error(
+        "raw volume: --raw-type must be one of int8 uint8 int16 uint16 int32 uint32 "
+        "float32 float64 (got '" +
+        spec.type + "')");
+  for (int a = 0; a < 3; ++a)
+    if (spec.size[a] <= 0) throw Error("raw volume: give its size with --raw-size NX NY NZ");
+  const std::size_t count = static_cast<std::size_t>(spec.size[0]) * spec.size[1] * spec.size[2];
+  const std::uintmax_t file_size = std::filesystem::file_size(path);
+  if (file_size != count * bytes)
+    throw Error(path + ": " + std::to_string(file_size) + " bytes, but " +
+                std::to_string(spec.size[0]) + "x" + std::to_string(spec.size[1]) + "x" +
+                std::to_string(spec.size[2]) + " " + spec.type + " needs " +
+                std::to_string(count * bytes));
+  std::vector<unsigned char> raw(count * bytes);
+  std::ifstream in(path, std::ios::binary);
+  if (!in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size())))
+    throw Error(path + ": read error");
+  VolumeData v;
+  v.grid.size = spec.size;
+  v.grid.spacing = spec.spacing;
+  v.grid.origin = spec.origin;
+  v.grid.values.resize(count);
+  const bool swap = spec.big_endian;  // this machine is little-endian
+  auto decode = [&](auto sample) {
+    using T = decltype(sample);
+    for (std::size_t i = 0; i < count; ++i) {
+      unsigned char b[sizeof(T)];
+      std::memcpy(b, &raw[i * sizeof(T)], sizeof(T));
+      if (swap) std::reverse(b, b + sizeof(T));
+      T y;
+      std::memcpy(&y, b, sizeof(T));
+      v.grid.values[i] = static_cast<double>(y);
+    }
+  };
+  switch (kind) {
+    case 0:
+      decode(std::int8_t{});
+      break;
+    case 1:
+      decode(std::uint8_t{});
+      break;
+    case 2:
+      decode(std::int16_t{});
+      break;
+    case 3:
+      decode(std::uint16_t{});
+      break;
+    case 4:
+      decode(std::int32_t{});
+      break;
+    case 5:
+      decode(std::uint32_t{});
+      break;
+    case 6:
+      decode(float{});
+      break;
+    default:
+      decode(double{});
+      break;
+  }
+  return v;
+}
+
+void write_volume_vdb(const VolumeData& volume, const std::string& path,
+                      const std::string& grid_name, bool level_set) {
+  initialize_openvdb();
+  const DenseGrid& g = volume.grid;
+  const double background =
+      level_set ? 3.0 * std::min({g.spacing.x, g.spacing.y, g.spacing.z}) : 0.0;
+  auto grid = openvdb::FloatGrid::create(static_cast<float>(background));
+  grid->setName(grid_name);
+  grid->setGridClass(level_set ? openvdb::GRID_LEVEL_SET : openvdb::GRID_FOG_VOLUME);
+  // world = R (origin + S ijk): row-vector matrix for OpenVDB.
+  openvdb::Mat4d m = openvdb::Mat4d::identity();
+  const RigidMotion& w = volume.world_from_grid;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) m(c, r) = w.R[r][c] * g.spacing[c];
+    m(3, r) = w.apply(g.origin)[r];
+  }
+  grid->setTransform(openvdb::math::Transform::createLinearTransform(m));
+  auto acc = grid->getAccessor();
+  for (int k = 0; k < g.size[2]; ++k)
+    for (int j = 0; j < g.size[1]; ++j)
+      for (int i = 0; i < g.size[0]; ++i) {
+        const double value =
+            g.values[i + g.size[0] * (j + static_cast<std::size_t>(g.size[1]) * k)];
+        // Every voxel is stored: the field must not change where the data equals the background.
+        acc.setValue(openvdb::Coord(i, j, k), static_cast<float>(value));
+      }
+  write_vdb_grid(grid, path);
+}
+
+}  // namespace ridges

@@ -1,0 +1,70 @@
+#include "ridges/run/settings.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "ridges/error.hpp"
+
+namespace ridges {
+
+const std::vector<SettingRange>& setting_ranges() {
+  static const std::vector<SettingRange> table = {
+      // Sources.
+      {"resolution", 8, 4096, false},  // voxels along a mesh's longest side
+      {"smoothing", -1, 20, false},    // Gaussian passes; -1: the kind's default
+      {"degree", 3, 7, false},         // B-spline degree of grid sources
+      // Extraction (lengths are fractions of the domain diagonal; 0: automatic).
+      {"tolerance", 0, 1, true},
+      {"max_step", 0, 1, false},
+      {"max_turn", 0, 1, true},
+      {"seed_spacing", 0, 1, false},
+      {"min_length", 0, INFINITY, false},
+      {"min_strength", 0, INFINITY, false},
+      {"flat_curvature", 0, INFINITY, false},
+      {"threads", 0, 1024, false},
+      {"max_points_per_ridge", 2, 1e9, false},
+  };
+  return table;
+}
+
+std::optional<SettingRange> setting_range(const std::string& name) {
+  for (const SettingRange& r : setting_ranges())
+    if (name == r.name) return r;
+  return std::nullopt;
+}
+
+namespace {
+
+void check(const char* name, double value) {
+  const SettingRange r = *setting_range(name);
+  const bool ok = r.open ? (value > r.lo && value < r.hi) : (value >= r.lo && value <= r.hi);
+  if (ok) return;
+  std::ostringstream msg;
+  msg << name << " = " << value << " is out of range " << (r.open ? "(" : "[") << r.lo << ", "
+      << r.hi << (r.open ? ")" : "]");
+  throw Error(msg.str());
+}
+
+}  // namespace
+
+void validate_source_spec(const SourceSpec& s) {
+  check("resolution", s.resolution);
+  check("smoothing", s.smoothing);
+  check("degree", s.degree);
+  if (s.iso && !std::isfinite(*s.iso)) throw Error("the isovalue is not finite");
+}
+
+void validate_extraction_options(const ExtractionOptions& o) {
+  check("tolerance", o.tolerance);
+  check("max_step", o.max_step);
+  check("max_turn", o.max_turn);
+  check("seed_spacing", o.seed_spacing);
+  check("min_length", o.min_length);
+  check("min_strength", o.min_strength);
+  check("flat_curvature", o.flat_curvature);
+  check("threads", o.threads);
+  check("max_points_per_ridge", o.max_points_per_ridge);
+  if (!o.max_ridges && !o.min_ridges) throw Error("no curvature selected (max, min or both)");
+}
+
+}  // namespace ridges

@@ -1,0 +1,174 @@
+// Each extraction stage on its own, against closed forms: the stages are the API, so each is
+// tested without the others (the pipeline as a whole: test_extraction.cpp).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+
+#include "ridges/extract/classification.hpp"
+#include "ridges/extract/seeds.hpp"
+#include "ridges/extract/surface_cells.hpp"
+#include "ridges/extract/tracing.hpp"
+#include "ridges/extract/umbilics.hpp"
+#include "ridges/run_control.hpp"
+#include "support/geometry_support.hpp"
+
+namespace ridges {
+namespace {
+
+// x^2/9 + y^2/4 + z^2 = 1 (DESIGN.md section 4): umbilics at (+-a s, 0, +-c t).
+constexpr double kA = 3, kB = 2, kC = 1;
+const Box kBox{{-3.3, -2.2, -1.1}, {3.3, 2.2, 1.1}};
+
+Surface ellipsoid() {
+  return test::polynomial_surface("x^2/9+y^2/4+z^2-1", kBox);
+}
+
+std::vector<Vec3> closed_form_umbilics() {
+  const double x = kA * std::sqrt((kA * kA - kB * kB) / (kA * kA - kC * kC));
+  const double z = kC * std::sqrt((kB * kB - kC * kC) / (kA * kA - kC * kC));
+  return {{x, 0, z}, {x, 0, -z}, {-x, 0, z}, {-x, 0, -z}};
+}
+
+TraceSettings ellipsoid_trace() {
+  TraceSettings t;
+  t.diagonal = kBox.diagonal();
+  t.max_step = t.diagonal / 150;
+  t.min_step = 1e-4 * t.max_step;
+  t.umbilic_radius = 2 * t.max_step;
+  t.junction_radius = 0.05 * t.max_step;
+  return t;
+}
+
+TEST(Stages, SurfaceCellsHoldTheSurfaceOnly) {
+  const Surface s = ellipsoid();
+  const SurfaceCells cells = find_surface_cells(s, RunControl{});
+  EXPECT_EQ(cells.total, 1);  // a polynomial is one Bezier patch
+  ASSERT_EQ(cells.retained.size(), 1u);
+  const Surface outside = test::polynomial_surface("x^2/9+y^2/4+z^2-1", kBox, 100.0);
+  EXPECT_THROW(find_surface_cells(outside, RunControl{}), Error);
+}
+
+TEST(Stages, SeedsBracketTheEllipsoidsUmbilics) {
+  const Surface s = ellipsoid();
+  const SurfaceCells cells = find_surface_cells(s, RunControl{});
+  SeedOptions o;
+  o.diagonal = kBox.diagonal();
+  o.spacing = o.diagonal / 96;
+  const SeedSet seeds = find_seeds(s, cells, o, RunControl{});
+  EXPECT_GT(seeds.samples, 1000);
+  EXPECT_FALSE(seeds.crossings.empty());
+  for (const Vec3& u : closed_form_umbilics()) {
+    double nearest = INFINITY;
+    for (const Vec3& c : seeds.umbilics) nearest = std::min(nearest, norm(c - u));
+    EXPECT_LT(nearest, 1e-6) << "umbilic (" << u.x << ", " << u.y << ", " << u.z << ")";
+  }
+}
+
+TEST(Stages, UmbilicStageAloneFindsTheFourLemons) {
+  const Surface s = ellipsoid();
+  // Candidates near the closed form, each found twice (as from two loops): merged, refined by
+  // classification, each with the two halves of its one ridge (a max and a min side).
+  std::vector<Vec3> candidates;
+  for (const Vec3& u : closed_form_umbilics()) {
+    candidates.push_back(u);
+    candidates.push_back(u + Vec3{1e-9, 0, 0});
+  }
+  UmbilicOptions o;
+  o.merge_radius = 1e-7 * kBox.diagonal();
+  o.trace = ellipsoid_trace();
+  o.radius = o.trace.umbilic_radius;
+  const UmbilicStageResult r = find_umbilics(s, candidates, o, RunControl{});
+  ASSERT_EQ(r.umbilics.size(), 4u);
+  for (const Umbilic& u : r.umbilics) {
+    EXPECT_EQ(u.kind, UmbilicKind::Lemon);
+    EXPECT_DOUBLE_EQ(u.index, 0.5);
+    EXPECT_EQ(u.ridges, 1);
+    EXPECT_NEAR(u.k, kA * kC / (kB * kB * kB), 1e-6);
+  }
+  ASSERT_EQ(r.rays.size(), 8u);
+  int max_rays = 0;
+  for (const UmbilicRaySeed& ray : r.rays) {
+    max_rays += ray.curvature == Curvature::Max;
+    EXPECT_LT(std::abs(ray.jet.position.y), 1e-6);  // on the ellipse in y = 0
+    EXPECT_LT(std::abs(ray.direction.y), 1e-3);
+  }
+  EXPECT_EQ(max_rays, 4);
+}
+
+TEST(Stages, TracingStageAloneClosesTheEquatorFromOneSeed) {
+  const Surface s = ellipsoid();
+  SeedSet seeds;
+  seeds.critical_points.push_back({Curvature::Max, Vec3{0.05, 1.99, 0.01}});
+  TracingOptions o;
+  o.trace = ellipsoid_trace();
+  o.curvature[1] = false;
+  o.seed_spacing = kBox.diagonal() / 96;
+  const TracingResult r = trace_ridges(s, seeds, UmbilicStageResult{}, o, RunControl{});
+  ASSERT_EQ(r.ridges[0].size(), 1u);
+  EXPECT_TRUE(r.ridges[1].empty());
+  const Ridge& ridge = r.ridges[0][0];
+  EXPECT_TRUE(ridge.closed);
+  EXPECT_EQ(ridge.ends[0], EndReason::Closed);
+  double length = 0;
+  for (std::size_t i = 0; i < ridge.points.size(); ++i) {
+    EXPECT_LT(std::abs(ridge.points[i].z), 1e-6);
+    if (i) length += norm(ridge.points[i] - ridge.points[i - 1]);
+  }
+  // The perimeter of the ellipse with semi-axes 3 and 2, by the midpoint rule on 10^5 arcs.
+  double perimeter = 0;
+  const int n = 100000;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * (i + 0.5) / n;
+    perimeter += std::hypot(kA * std::sin(t), kB * std::cos(t)) * 2 * M_PI / n;
+  }
+  EXPECT_NEAR(length, perimeter, 1e-4 * perimeter);
+  ASSERT_EQ(ridge.P.size(), ridge.points.size());
+}
+
+TEST(Stages, ClassificationFollowsDesignSection2) {
+  // A straight max ridge of length 2 along x with k1 = 1: P < 0 and |k1| > |k2| is a crest,
+  // P < 0 and |k1| < |k2| elliptic, P >= 0 hyperbolic; an umbilic end takes its neighbour's.
+  Ridge r;
+  r.curvature = Curvature::Max;
+  r.points = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  r.k1 = {1, 1, 1};
+  r.k2 = {0.5, -3, 1};  // the last point is an umbilic (k1 = k2)
+  r.P = {-1, -1, 2};
+  std::vector<Ridge> ridges{r};
+  classify_ridges(ridges, 10.0);
+  const Ridge& c = ridges[0];
+  EXPECT_EQ(c.point_class[0], PointClass::Crest);
+  EXPECT_EQ(c.point_class[1], PointClass::Elliptic);
+  EXPECT_EQ(c.point_class[2], PointClass::Elliptic);  // from its neighbour
+  EXPECT_DOUBLE_EQ(c.length, 2);
+  EXPECT_DOUBLE_EQ(c.strength, 2);  // integral of |k1| ds
+  // |P / (k1 - k2)| = 2 and 0.25, the umbilic's taken from its neighbour; times diagonal^2.
+  EXPECT_DOUBLE_EQ(c.sharpness, (0.5 * (2 + 0.25) + 0.25) * 100);
+  EXPECT_EQ(classify_point(-1, 0.5, -1), PointClass::Crest);  // |k| decides, not its sign
+  EXPECT_EQ(classify_point(0.2, -0.5, -1), PointClass::Elliptic);
+  EXPECT_EQ(classify_point(0.2, -0.5, 0), PointClass::Hyperbolic);
+}
+
+TEST(Stages, RunControlMapsPartsAndCancels) {
+  std::atomic<bool> cancel{false};
+  double last = -1;
+  std::string stage;
+  const RunControl control(&cancel, [&](const char* s, double f) {
+    stage = s;
+    last = f;
+  });
+  const RunControl part = control.part(0.2, 0.6).part(0.5, 1.0);
+  part.report("x", 0.5);
+  EXPECT_DOUBLE_EQ(last, 0.5);  // 0.2 + 0.4 * (0.5 + 0.5 * 0.5)
+  EXPECT_EQ(stage, "x");
+  EXPECT_NO_THROW(part.check());
+  cancel = true;
+  EXPECT_TRUE(part.cancelled());
+  EXPECT_THROW(part.check(), Cancelled);
+  EXPECT_THROW(find_surface_cells(ellipsoid(), part), Cancelled);
+  EXPECT_NO_THROW(RunControl{}.report("nobody listens", 1));
+}
+
+}  // namespace
+}  // namespace ridges
