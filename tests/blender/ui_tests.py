@@ -58,6 +58,20 @@ def invoke_extract():
         return bpy.ops.ridges.extract("INVOKE_DEFAULT")
 
 
+# Stage names while a mesh becomes a field (run/extraction_run.cpp, readers/mesh_field.cpp).
+LOADING_STAGES = ("starting", "queued", "loading", "mesh to distance field", "smoothing")
+
+
+def press_escape_and_wait(operators):
+    """ESC in the window, then waits (at most 30 s) until no job is running."""
+    window = bpy.context.window_manager.windows[0]
+    window.event_simulate(type="ESC", value="PRESS")
+    window.event_simulate(type="ESC", value="RELEASE")
+    t0 = time.perf_counter()
+    while operators.running and time.perf_counter() - t0 < 30:
+        yield 0.05
+
+
 def snapshot():
     return {p: sorted(b.name for b in getattr(bpy.data, p))
             for p in ("objects", "collections", "curves", "meshes")}
@@ -96,18 +110,14 @@ def steps():
     before = snapshot()
     check(invoke_extract() == {"RUNNING_MODAL"}, "second invoke returns RUNNING_MODAL")
     t0 = time.perf_counter()
-    while operators.running.get("SlowEllipsoid", (0, "loading"))[1] in ("loading", "starting") \
+    while operators.running.get("SlowEllipsoid", (0, "loading"))[1] in LOADING_STAGES \
             and time.perf_counter() - t0 < 60:
         yield 0.1
     yield 0.5
     check("SlowEllipsoid" in operators.running,
           f"the slow job is running: {operators.running.get('SlowEllipsoid')}")
-    window = bpy.context.window_manager.windows[0]
-    window.event_simulate(type="ESC", value="PRESS")
-    window.event_simulate(type="ESC", value="RELEASE")
     t0 = time.perf_counter()
-    while operators.running and time.perf_counter() - t0 < 30:
-        yield 0.1
+    yield from press_escape_and_wait(operators)
     # Uninterrupted, this job goes on for tens of seconds (measured here: ESC ends it in 1-4 s,
     # the time for the workers to reach their next cancellation check).
     check(not operators.running and time.perf_counter() - t0 < 10,
@@ -117,6 +127,35 @@ def steps():
     settings.property_unset("resolution")
     settings.property_unset("smoothing")
     bpy.data.objects.remove(slow)
+
+    # 3. ESC while the mesh becomes a distance field (resolution 512: many seconds of loading)
+    # ends the job within 2 s too: cancel reaches the conversion.
+    # Case 1's curves are drawn at every progress redraw (software GL here): removed first, so
+    # the time measured is the job's, not the viewport's.
+    scene_result.remove(obj.name)
+    bpy.data.objects.remove(obj)
+    big = ellipsoid("BigEllipsoid")
+    activate(big)
+    settings.resolution = 512
+    before = snapshot()
+    check(invoke_extract() == {"RUNNING_MODAL"}, "third invoke returns RUNNING_MODAL")
+    # The UI's own frame time (software GL redraws at each progress update) adds to what the
+    # test sees: it is measured and allowed for, twice (the ESC event, then the last poll).
+    ticks = [time.perf_counter()]
+    for _ in range(4):
+        yield 0.05
+        ticks.append(time.perf_counter())
+    frame = sorted(b - a for a, b in zip(ticks, ticks[1:]))[2]
+    stage = operators.running.get("BigEllipsoid", (0, "?"))[1]
+    check(stage in LOADING_STAGES, f"the big job is still loading ({stage})")
+    t0 = time.perf_counter()
+    yield from press_escape_and_wait(operators)
+    took = time.perf_counter() - t0
+    check(not operators.running and took < 2 + 2 * frame,
+          f"ESC while loading ended the job ({took:.1f} s, UI frame {frame:.2f} s)")
+    check(snapshot() == before, "the scene is as it was before the job cancelled in loading")
+    settings.property_unset("resolution")
+    bpy.data.objects.remove(big)
 
     if ARGS.get("screenshot"):
         yield from screenshot(ARGS["screenshot"])
