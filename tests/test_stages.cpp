@@ -56,7 +56,7 @@ TEST(Stages, SeedsBracketTheEllipsoidsUmbilics) {
   o.diagonal = kBox.diagonal();
   o.spacing = o.diagonal / 96;
   const SeedSet seeds = find_seeds(s, cells, o, RunControl{});
-  EXPECT_GT(seeds.samples, 1000);
+  EXPECT_GT(seeds.surface_samples, 1000);
   EXPECT_FALSE(seeds.crossings.empty());
   for (const Vec3& u : closed_form_umbilics()) {
     double nearest = INFINITY;

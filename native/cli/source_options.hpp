@@ -18,9 +18,9 @@ struct SourceOptions {
   CLI::Option* iso_option = nullptr;  // iso counts only when given
   std::string interior;               // "", "below", "above"
   std::string grid;
-  int resolution = 128;
-  int smoothing = -1;  // -1: the source's default
-  int degree = 5;
+  int resolution = SourceSpec{}.resolution;
+  int smoothing = SourceSpec{}.smoothing;  // -1: the source's default
+  int degree = SourceSpec{}.degree;
   std::vector<int> raw_size;
   std::string raw_type;
   std::vector<double> raw_spacing, raw_origin;

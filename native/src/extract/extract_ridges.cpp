@@ -47,6 +47,55 @@ double smallest_knot_span(const BSplineField& f) {
   return span;
 }
 
+// Every stage's options from the user's: lengths are fractions of the domain diagonal, 0 means
+// automatic (steps and seed spacing follow the knot spacing). The curvatures each stage works on
+// are set once the seeds have shown whether the surface is generic.
+struct StagePlan {
+  double diagonal = 1, seed_spacing = 0;
+  SeedOptions seeds;
+  UmbilicOptions umbilics;
+  TracingOptions tracing;
+};
+
+StagePlan plan_stages(const BSplineField& field, const ExtractionOptions& options) {
+  StagePlan plan;
+  const double diagonal = plan.diagonal = field.domain().diagonal();
+  const double knot_span = smallest_knot_span(field);
+  const double max_step =
+      options.max_step > 0 ? options.max_step * diagonal : std::min(diagonal / 150, 2 * knot_span);
+  plan.seed_spacing = options.seed_spacing > 0 ? options.seed_spacing * diagonal
+                                               : std::min(diagonal / 96, knot_span);
+  const double flat_curvature = options.flat_curvature / diagonal;
+  const bool wanted[2] = {options.max_ridges, options.min_ridges};
+
+  SeedOptions& seeds = plan.seeds;
+  seeds.spacing = plan.seed_spacing;
+  seeds.diagonal = diagonal;
+  seeds.flat_curvature = flat_curvature;
+  std::copy(wanted, wanted + 2, seeds.curvature);
+
+  TraceSettings trace;
+  trace.diagonal = diagonal;
+  trace.max_step = max_step;
+  trace.min_step = 1e-4 * max_step;
+  trace.max_turn = options.max_turn;
+  trace.tolerance = options.tolerance;
+  trace.umbilic_radius = 2 * max_step;
+  trace.junction_radius = 0.05 * max_step;
+  trace.flat_curvature = flat_curvature;
+  trace.max_points = options.max_points_per_ridge;
+
+  UmbilicOptions& umbilics = plan.umbilics;
+  umbilics.merge_radius = 1e-7 * diagonal;
+  umbilics.radius = trace.umbilic_radius;
+  umbilics.flat_curvature = flat_curvature;
+  umbilics.trace = trace;
+
+  plan.tracing.trace = trace;
+  plan.tracing.seed_spacing = plan.seed_spacing;
+  return plan;
+}
+
 // Where each stage starts, as a fraction of the whole run: tracing is most of the time.
 constexpr double kSeedsStart = 0.05, kUmbilicsStart = 0.35, kTracingStart = 0.45,
                  kTracingEnd = 0.98;
@@ -64,79 +113,46 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   stats.threads = threads;
+  StagePlan plan = plan_stages(*surface.field, options);
+
   control.report("cells", 0);
-
-  // Scales: every length option is a fraction of the domain diagonal; 0 means automatic.
-  const BSplineField& field = *surface.field;
-  const double diagonal = field.domain().diagonal();
-  const double knot_span = smallest_knot_span(field);
-  const double max_step =
-      options.max_step > 0 ? options.max_step * diagonal : std::min(diagonal / 150, 2 * knot_span);
-  const double seed_spacing = options.seed_spacing > 0 ? options.seed_spacing * diagonal
-                                                       : std::min(diagonal / 96, knot_span);
-  const double flat_curvature = options.flat_curvature / diagonal;
-  const bool wanted[2] = {options.max_ridges, options.min_ridges};
-
   result.cells = find_surface_cells(surface, control.part(0, kSeedsStart));
   stats.cells_total = result.cells.total;
   stats.cells_retained = static_cast<long long>(result.cells.retained.size());
   timer.stage("cells");
 
-  SeedOptions seed_options;
-  seed_options.spacing = seed_spacing;
-  seed_options.diagonal = diagonal;
-  seed_options.gradient_floor = 1e-9 * (result.cells.field_max - result.cells.field_min) / diagonal;
-  seed_options.flat_curvature = flat_curvature;
-  std::copy(wanted, wanted + 2, seed_options.curvature);
   control.report("seeds", kSeedsStart);
+  plan.seeds.gradient_floor =
+      1e-9 * (result.cells.field_max - result.cells.field_min) / plan.diagonal;
   const SeedSet seeds =
-      find_seeds(surface, result.cells, seed_options, control.part(kSeedsStart, kUmbilicsStart));
+      find_seeds(surface, result.cells, plan.seeds, control.part(kSeedsStart, kUmbilicsStart));
   stats.seed_cells = seeds.sub_cells;
-  stats.surface_samples = seeds.samples;
-  stats.zero_gradient_samples = seeds.zero_gradient;
-  stats.umbilic_like_samples = seeds.umbilic_like;
+  stats.surface_samples = seeds.surface_samples;
+  stats.zero_gradient_samples = seeds.zero_gradient_samples;
+  stats.umbilic_like_samples = seeds.umbilic_like_samples;
   timer.stage("seeds");
 
-  const GenericityCheck generic = check_genericity(seeds, wanted);
+  const GenericityCheck generic = check_genericity(seeds, plan.seeds.curvature);
   stats.non_generic = generic.non_generic;
   stats.notes = generic.notes;
   if (stats.zero_gradient_samples > 0)
     stats.notes.push_back(std::to_string(stats.zero_gradient_samples) + " of " +
                           std::to_string(stats.surface_samples) +
                           " surface samples have (numerically) zero gradient and were skipped");
+  std::copy(generic.trace, generic.trace + 2, plan.umbilics.curvature);
+  std::copy(generic.trace, generic.trace + 2, plan.tracing.curvature);
 
-  TraceSettings trace;
-  trace.diagonal = diagonal;
-  trace.max_step = max_step;
-  trace.min_step = 1e-4 * max_step;
-  trace.max_turn = options.max_turn;
-  trace.tolerance = options.tolerance;
-  trace.umbilic_radius = 2 * max_step;
-  trace.junction_radius = 0.05 * max_step;
-  trace.flat_curvature = flat_curvature;
-  trace.max_points = options.max_points_per_ridge;
-
-  UmbilicOptions umbilic_options;
-  umbilic_options.merge_radius = 1e-7 * diagonal;
-  umbilic_options.radius = trace.umbilic_radius;
-  umbilic_options.flat_curvature = flat_curvature;
-  std::copy(generic.trace, generic.trace + 2, umbilic_options.curvature);
-  umbilic_options.trace = trace;
   control.report("umbilics", kUmbilicsStart);
   UmbilicStageResult umbilics;
   if (!generic.non_generic || generic.trace[0] || generic.trace[1])
-    umbilics = find_umbilics(surface, seeds.umbilics, umbilic_options,
+    umbilics = find_umbilics(surface, seeds.umbilics, plan.umbilics,
                              control.part(kUmbilicsStart, kTracingStart));
   stats.seeds["umbilic-ray"] = static_cast<long long>(umbilics.rays.size());
   stats.seeds["umbilic"] = static_cast<long long>(umbilics.umbilics.size());
   timer.stage("umbilics");
 
-  TracingOptions tracing_options;
-  tracing_options.trace = trace;
-  std::copy(generic.trace, generic.trace + 2, tracing_options.curvature);
-  tracing_options.seed_spacing = seed_spacing;
   control.report("tracing", kTracingStart);
-  TracingResult traced = trace_ridges(surface, seeds, umbilics, tracing_options,
+  TracingResult traced = trace_ridges(surface, seeds, umbilics, plan.tracing,
                                       control.part(kTracingStart, kTracingEnd));
   stats.seeds["critical-point"] = traced.critical_points;
   stats.seeds["crossing"] = traced.crossings;
@@ -144,14 +160,15 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   timer.stage("tracing");
 
   control.report("classification", kTracingEnd);
-  for (std::vector<Ridge>& ridges : traced.ridges) classify_ridges(ridges, diagonal);
+  for (std::vector<Ridge>& ridges : traced.ridges) classify_ridges(ridges, plan.diagonal);
   timer.stage("classification");
 
   // The user's filters, in the user's units.
   for (std::vector<Ridge>& ridges : traced.ridges)
     for (Ridge& r : ridges) {
       if (r.points.size() < 2) continue;
-      if (r.length < options.min_length * diagonal || r.strength < options.min_strength) continue;
+      if (r.length < options.min_length * plan.diagonal || r.strength < options.min_strength)
+        continue;
       result.ridges.push_back(std::move(r));
     }
   result.umbilics = std::move(umbilics.umbilics);

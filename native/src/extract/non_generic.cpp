@@ -6,10 +6,10 @@ namespace ridges {
 
 GenericityCheck check_genericity(const SeedSet& seeds, const bool wanted[2]) {
   GenericityCheck g;
-  const double samples = std::max<long long>(1, seeds.samples);
+  const double samples = std::max<long long>(1, seeds.surface_samples);
   g.trace[0] = wanted[0];
   g.trace[1] = wanted[1];
-  if (seeds.umbilic_like > 0.5 * samples) {
+  if (seeds.umbilic_like_samples > 0.5 * samples) {
     g.non_generic = true;
     g.notes.push_back("non-generic surface: k1 = k2 on most of it (umbilic everywhere)");
     g.trace[0] = g.trace[1] = false;

@@ -19,7 +19,7 @@ struct UnitResult {
   std::vector<CrossingSeed> crossings;
   std::vector<CriticalPointSeed> critical_points;
   std::vector<Vec3> umbilics;
-  long long sub_cells = 0, samples = 0, zero_gradient = 0, umbilic_like = 0;
+  long long sub_cells = 0, surface_samples = 0, zero_gradient_samples = 0, umbilic_like_samples = 0;
   long long ridge_everywhere[2] = {0, 0};
 };
 
@@ -34,16 +34,16 @@ class UnitSeeds {
     sample.p = p;
     sample.valid = compute_monge_jet(s_.field->evaluate(p, 4), s_.interior, sample.m) &&
                    sample.m.gradient_norm > o_.gradient_floor;
-    ++out_.samples;
+    ++out_.surface_samples;
     if (!sample.valid) {
-      ++out_.zero_gradient;
+      ++out_.zero_gradient_samples;
       return sample;
     }
     const MongeJet& m = sample.m;
     const double scale = std::abs(m.k1) + std::abs(m.k2) + 1.0 / o_.diagonal;
     sample.umbilic_like =
         m.k1 - m.k2 < 1e-6 * scale || std::max(std::abs(m.k1), std::abs(m.k2)) < o_.flat_curvature;
-    if (sample.umbilic_like) ++out_.umbilic_like;
+    if (sample.umbilic_like) ++out_.umbilic_like_samples;
     for (int c = 0; c < 2; ++c)
       if (std::abs(c == 0 ? m.phi1 : m.phi2) < 1e-7 * scale * scale) ++out_.ridge_everywhere[c];
     return sample;
@@ -165,9 +165,9 @@ SeedSet find_seeds(const Surface& s, const SurfaceCells& cells, const SeedOption
                                r.critical_points.end());
     out.umbilics.insert(out.umbilics.end(), r.umbilics.begin(), r.umbilics.end());
     out.sub_cells += r.sub_cells;
-    out.samples += r.samples;
-    out.zero_gradient += r.zero_gradient;
-    out.umbilic_like += r.umbilic_like;
+    out.surface_samples += r.surface_samples;
+    out.zero_gradient_samples += r.zero_gradient_samples;
+    out.umbilic_like_samples += r.umbilic_like_samples;
     for (int c = 0; c < 2; ++c) out.ridge_everywhere[c] += r.ridge_everywhere[c];
   }
   return out;

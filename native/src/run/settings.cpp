@@ -4,15 +4,16 @@
 #include <sstream>
 
 #include "ridges/error.hpp"
+#include "ridges/field/bspline_field.hpp"
 
 namespace ridges {
 
 const std::vector<SettingRange>& setting_ranges() {
   static const std::vector<SettingRange> table = {
       // Sources.
-      {"resolution", 8, 4096, false},  // voxels along a mesh's longest side
-      {"smoothing", -1, 20, false},    // Gaussian passes; -1: the kind's default
-      {"degree", 3, 7, false},         // B-spline degree of grid sources
+      {"resolution", 8, 4096, false},                  // voxels along a mesh's longest side
+      {"smoothing", -1, 20, false},                    // Gaussian passes; -1: the kind's default
+      {"degree", kMinFieldDegree, kMaxDegree, false},  // B-spline degree of grid sources
       // Extraction (lengths are fractions of the domain diagonal; 0: automatic).
       {"tolerance", 0, 1, true},
       {"max_step", 0, 1, false},

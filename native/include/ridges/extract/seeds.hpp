@@ -42,7 +42,7 @@ struct SeedSet {
   std::vector<CrossingSeed> crossings;
   std::vector<CriticalPointSeed> critical_points;
   std::vector<Vec3> umbilics;  // refined, possibly repeated
-  long long sub_cells = 0, samples = 0, zero_gradient = 0, umbilic_like = 0;
+  long long sub_cells = 0, surface_samples = 0, zero_gradient_samples = 0, umbilic_like_samples = 0;
   long long ridge_everywhere[2] = {0, 0};  // samples where phi_i and its scale vanish together
 };
 
