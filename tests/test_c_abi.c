@@ -293,6 +293,15 @@ static int failed_with(ridges_job* job, const char* text) {
 
 static void test_bad_jobs(void) {
   ridges_job* job = (ridges_job*)&job; /* must be reset to NULL on failure */
+  /* A vertex count whose 3x would wrap around is refused before anything is read. */
+  {
+    float one[3] = {0, 0, 0};
+    int tri[3] = {0, 0, 0};
+    CHECK(ridges_job_start_mesh(one, (size_t)-1 / 3 + 1, tri, 1, NULL, NULL, &job) == RIDGES_ERROR);
+    CHECK(job == NULL);
+    CHECK(strstr(ridges_last_error(), "2^31") != NULL);
+    job = (ridges_job*)&job;
+  }
   const double box[6] = {-3, 3, -3, 3, -3, 3};
   CHECK(ridges_job_start_polynomial("x^2+*y", box, NULL, &job) == RIDGES_OK);
   CHECK(failed_with(job, "column 5"));

@@ -1,6 +1,8 @@
 // The polynomial parser and the exact polynomial-to-Bezier source.
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include <cstdio>
 #include <random>
 
@@ -80,6 +82,28 @@ TEST(PolynomialParser, SaysWhereTheTextIsWrong) {
   EXPECT_NE(error_of("x y").find("column 3"), std::string::npos);
   EXPECT_NE(error_of("nan").find("unexpected"), std::string::npos);
   EXPECT_NE(error_of("x^999999").find("too large"), std::string::npos);
+}
+
+// Hostile text is refused quickly and without recursing off the stack (before: a stack overflow
+// for deep nesting, and the degree was only checked after an expansion that never finished).
+TEST(PolynomialParser, RefusesHostileTextQuickly) {
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_NE(error_of(std::string(30000, '(') + "x" + std::string(30000, ')')).find("nested"),
+            std::string::npos);
+  EXPECT_NE(error_of(std::string(60000, '-') + "x").find("nested"), std::string::npos);
+  EXPECT_NE(error_of("(x+y+z+1)^64").find("degree 64 in x"), std::string::npos);
+  EXPECT_NE(error_of("((x+y+z+1)^64)^64").find("degree"), std::string::npos);
+  std::string product = "(x+y+1)";
+  for (int i = 0; i < 2000; ++i) product += "*(x+y+z+1)";
+  EXPECT_NE(error_of(product).find("degree 8 in x"), std::string::npos);
+  EXPECT_NE(error_of("x^4*y^2*x^4").find("column 8"), std::string::npos);  // where it passes 7
+  // Within the limits: deep but legal nesting, and degree 7 exactly.
+  EXPECT_EQ(parse_polynomial(std::string(100, '(') + "x" + std::string(100, ')')).total_degree(),
+            1);
+  EXPECT_EQ(parse_polynomial("(x+1)^7*y^7").degrees(), (Exponents{7, 7, 0}));
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(seconds, 2.0);
 }
 
 TEST(PolynomialField, ReproducesValueAndDerivativesTo1e12) {

@@ -6,9 +6,11 @@
 #include <openvdb/tools/SignedFloodFill.h>
 
 #include <unistd.h>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <random>
 
@@ -390,6 +392,115 @@ TEST(RealDataBadInput, IsRefusedWithClearMessages) {
   unsupported.path = tmp.file("e.vdb.txt");
   { std::ofstream(unsupported.path) << "x"; }
   EXPECT_NE(error_of(unsupported).find("unsupported file type"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ridges
+
+namespace ridges {
+namespace {
+
+// A detached NRRD of n^3 float samples from `value(i, j, k)`.
+template <typename F>
+std::string write_nrrd(TempDir& tmp, const std::string& name, int n, F&& value) {
+  std::vector<float> values;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) values.push_back(static_cast<float>(value(i, j, k)));
+  std::ofstream raw(tmp.file(name + ".raw"), std::ios::binary);
+  raw.write(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(float));
+  std::ofstream hdr(tmp.file(name + ".nhdr"));
+  hdr << "NRRD0004\ntype: float\ndimension: 3\nsizes: " << n << ' ' << n << ' ' << n
+      << "\nendian: little\nencoding: raw\ndata file: " << name << ".raw\n";
+  return tmp.file(name + ".nhdr");
+}
+
+// Issue 13's silent wrong answers, each refused now with a message (each gave a result before).
+TEST(HostileInput, ConstantAndNonFiniteVolumesAreRefused) {
+  TempDir tmp;
+  SourceSpec constant;
+  constant.path = write_nrrd(tmp, "constant", 16, [](int, int, int) { return 7.0; });
+  const LoadedSource flat = load_source(constant);  // iso: mid-range, the constant itself
+  try {
+    extract_ridges(flat.surface);
+    FAIL() << "a constant volume gave a result";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("constant"), std::string::npos) << e.what();
+  }
+
+  SourceSpec with_nan;
+  with_nan.path = write_nrrd(tmp, "nan", 16, [](int i, int j, int k) {
+    return i == 5 && j == 6 && k == 7 ? NAN : double(i + j + k);
+  });
+  EXPECT_NE(error_of(with_nan).find("NaN"), std::string::npos) << error_of(with_nan);
+  EXPECT_THROW(convert_to_vdb(with_nan, tmp.file("nan.vdb")), Error);
+
+  auto grid = ellipsoid_level_set(0.1);
+  grid->tree().setValue(openvdb::Coord(30, 0, 0), std::numeric_limits<float>::infinity());
+  write_grid(grid, tmp.file("inf.vdb"));
+  SourceSpec inf_vdb;
+  inf_vdb.path = tmp.file("inf.vdb");
+  EXPECT_NE(error_of(inf_vdb).find("infinite"), std::string::npos) << error_of(inf_vdb);
+}
+
+TEST(HostileInput, PointLinesThatDoNotParseAreErrors) {
+  TempDir tmp;
+  for (const char* bad : {"nan 0 0", "1 inf 0", "1e999 0 0", "one two three", "1 2"}) {
+    {
+      std::ofstream f(tmp.file("p.xyz"));
+      f << "# points\n0 0 0\n\n1 0 0 0 0 1\n" << bad << "\n0 1 0\n";
+    }
+    try {
+      read_point_file(tmp.file("p.xyz"));
+      FAIL() << "'" << bad << "' was skipped";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("p.xyz:5:"), std::string::npos) << e.what();
+    }
+  }
+  {
+    std::ofstream f(tmp.file("p.xyz"));
+    f << "# points\n0 0 0\n\n1 0 0 0 0 1   # a comment\n";
+  }
+  EXPECT_EQ(read_point_file(tmp.file("p.xyz")).size(), 2u);
+}
+
+TEST(HostileInput, RawSizeThatWrapsAroundIsRefused) {
+  TempDir tmp;
+  { std::ofstream empty(tmp.file("empty.raw")); }
+  SourceSpec spec;
+  spec.path = tmp.file("empty.raw");
+  spec.raw.size = {4194304, 4194304, 1048576};  // the product is 2^64: 0 when it wraps
+  spec.raw.type = "uint8";
+  EXPECT_NE(error_of(spec).find("too large"), std::string::npos) << error_of(spec);
+  EXPECT_THROW(convert_to_vdb(spec, tmp.file("empty.vdb")), Error);
+}
+
+// VDB grids that would overflow indices or exhaust memory are refused before any work (before:
+// an int overflow in the coefficient gather, a 33 s allocation of the whole box, 5 GB for a tile).
+TEST(HostileInput, VdbGridsBeyondTheLimitsAreRefusedUpFront) {
+  TempDir tmp;
+  openvdb::initialize();
+  auto refused = [&](openvdb::FloatGrid::Ptr grid, const std::string& name) {
+    write_grid(grid, tmp.file(name));
+    SourceSpec spec;
+    spec.path = tmp.file(name);
+    spec.iso = 0.5;
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::string message = error_of(spec);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+    return message;
+  };
+  auto far_apart = openvdb::FloatGrid::create(0.0f);
+  far_apart->tree().setValue(openvdb::Coord(0, 0, 0), 1.0f);
+  far_apart->tree().setValue(openvdb::Coord(40000000, 0, 0), 1.0f);
+  EXPECT_NE(refused(far_apart, "far.vdb").find("span"), std::string::npos);
+  auto edge = openvdb::FloatGrid::create(0.0f);
+  edge->tree().setValue(openvdb::Coord(2147483600, 0, 0), 1.0f);
+  EXPECT_NE(refused(edge, "edge.vdb").find("2^30"), std::string::npos);
+  auto tile = openvdb::FloatGrid::create(0.0f);
+  tile->tree().addTile(3, openvdb::Coord(0, 0, 0), 1.0f, true);  // one active 4096^3 tile
+  ASSERT_GT(tile->activeVoxelCount(), 1000000000ull);
+  EXPECT_NE(refused(tile, "tile.vdb").find("active voxels"), std::string::npos);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "job.hpp"
 
+#include <new>
+
 namespace ridges::capi {
 
 Job::Job(RunRequest request)
@@ -27,6 +29,8 @@ void Job::run(RunRequest request) {
   } catch (const Cancelled&) {
     error_ = "cancelled";
     end = JobState::Cancelled;
+  } catch (const std::bad_alloc&) {
+    error_ = "out of memory: the input or the options ask for more memory than this machine has";
   } catch (const std::exception& e) {
     error_ = e.what();
   } catch (...) {

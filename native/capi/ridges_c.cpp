@@ -1,5 +1,6 @@
 // The C ABI: every entry point catches everything, so no exception crosses into the caller.
 #include <algorithm>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,8 @@
 namespace {
 
 thread_local std::string last_error;
+constexpr const char* kOutOfMemory =
+    "out of memory: the input or the options ask for more memory than this machine has";
 
 template <typename Body>
 int guarded(Body&& body) {
@@ -24,6 +27,8 @@ int guarded(Body&& body) {
     body();
     last_error.clear();
     return RIDGES_OK;
+  } catch (const std::bad_alloc&) {
+    last_error = kOutOfMemory;
   } catch (const std::exception& e) {
     last_error = e.what();
   } catch (...) {
@@ -228,6 +233,10 @@ int ridges_job_start_mesh(const float* xyz, size_t vertex_count, const int* tria
   return start_job(job, [&](ridges::RunRequest& request) {
     if ((vertex_count > 0 && !xyz) || (triangle_count > 0 && !triangles))
       throw ridges::Error("null argument");
+    // Indices are 32-bit; 3 * count must not wrap around before anything is copied.
+    constexpr size_t kMaxElements = static_cast<size_t>(INT32_MAX);
+    if (vertex_count > kMaxElements || triangle_count > kMaxElements)
+      throw ridges::Error("the mesh has more than 2^31 - 1 vertices or triangles");
     const ridges_params p = checked_params(params);
     request = request_from(p, spec_from(p));
     ridges::TriangleMesh mesh;

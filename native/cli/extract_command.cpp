@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iostream>
 #include <memory>
+#include <utility>
 
 #include "ridges/error.hpp"
 #include "ridges/output/result_files.hpp"
@@ -26,8 +27,25 @@ void run_extract(ExtractCommandOptions& o) {
   // Every output path is checked before the work starts.
   if (o.json_path.empty() && o.vtk_path.empty() && o.obj_path.empty())
     throw Error("no output: give -o FILE.json, --vtk FILE or --obj FILE");
-  for (const std::string* p : {&o.json_path, &o.vtk_path, &o.obj_path, &o.surface_mesh_path})
-    if (!p->empty() && *p != "-") check_writable(*p);
+  // '-' (standard output) is for the JSON only; two outputs may not share a file.
+  const std::pair<const char*, const std::string*> outputs[] = {
+      {"-o", &o.json_path},
+      {"--vtk", &o.vtk_path},
+      {"--obj", &o.obj_path},
+      {"--surface-mesh", &o.surface_mesh_path}};
+  for (std::size_t i = 0; i < std::size(outputs); ++i) {
+    const auto& [option, path] = outputs[i];
+    if (path->empty()) continue;
+    if (*path == "-") {
+      if (i != 0) throw Error(std::string(option) + " -: only -o writes to standard output");
+      continue;
+    }
+    for (std::size_t j = 0; j < i; ++j)
+      if (*outputs[j].second == *path)
+        throw Error(std::string(outputs[j].first) + " and " + option + " name the same file " +
+                    *path);
+    check_writable(*path);
+  }
   RunRequest request;
   request.spec = o.source.spec();
   request.options = o.extraction;

@@ -1,6 +1,7 @@
 // The `ridges` command-line tool. Every failure prints "ridges: error: ..." and exits non-zero.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <new>
 
 #include "convert_command.hpp"
 #include "extract_command.hpp"
@@ -18,6 +19,10 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "ridges: error: out of memory: the input or the options ask for more memory "
+                 "than this machine has\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "ridges: error: " << e.what() << '\n';
     return 1;

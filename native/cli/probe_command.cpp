@@ -1,12 +1,11 @@
 #include "probe_command.hpp"
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "ridges/error.hpp"
+#include "ridges/readers/mesh_files.hpp"
 #include "ridges/run/probe.hpp"
 #include "ridges/run/settings.hpp"
 #include "source_options.hpp"
@@ -20,25 +19,6 @@ struct ProbeOptions {
   std::string points_path;
 };
 
-// One "x y z" per line; blank lines and '#' comments are skipped.
-std::vector<Vec3> read_points(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open points file");
-  std::vector<Vec3> points;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    if (auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
-    std::istringstream words(line);
-    Vec3 p;
-    if (!(words >> p.x)) continue;
-    std::string extra;
-    if (!(words >> p.y >> p.z) || (words >> extra) || !is_finite(p))
-      throw Error(path + ":" + std::to_string(number) + ": expected three finite numbers 'x y z'");
-    points.push_back(p);
-  }
-  return points;
-}
-
 nlohmann::ordered_json to_json(Vec3 v) {
   return {v.x, v.y, v.z};
 }
@@ -47,9 +27,10 @@ void run_probe(const ProbeOptions& options) {
   const SourceSpec spec = options.source.spec();
   validate_source_spec(spec);
   const LoadedSource source = load_source(spec);
+  const std::vector<Vec3> points = read_xyz_text(options.points_path, 3);
   std::vector<ProbeSample> samples;
   try {
-    samples = probe_points(source, read_points(options.points_path));
+    samples = probe_points(source, points);
   } catch (const Cancelled&) {
     throw;
   } catch (const Error& e) {

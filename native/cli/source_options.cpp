@@ -1,6 +1,7 @@
 #include "source_options.hpp"
 
 #include "ridges/error.hpp"
+#include "ridges/readers/file_type.hpp"
 
 namespace ridges::cli {
 
@@ -8,8 +9,9 @@ void SourceOptions::add_to(CLI::App& command) {
   command.add_option("SOURCE", path,
                      "Input file: .vdb, .nrrd/.nhdr, .nii/.nii.gz, .raw, .obj/.ply/.off/.stl mesh, "
                      ".xyz points, .rbs B-spline model");
-  command.add_option("--polynomial", polynomial,
-                     "Polynomial in x, y, z, e.g. 'x^4-5*x^2+y^4-5*y^2+z^4-5*z^2+11.8'");
+  polynomial_option =
+      command.add_option("--polynomial", polynomial,
+                         "Polynomial in x, y, z, e.g. 'x^4-5*x^2+y^4-5*y^2+z^4-5*z^2+11.8'");
   command.add_option("--box", box, "Box of the polynomial: XMIN XMAX YMIN YMAX ZMIN ZMAX")
       ->expected(6);
   iso_option = command.add_option("--iso", iso,
@@ -42,10 +44,14 @@ SourceSpec SourceOptions::spec() const {
   SourceSpec s;
   s.path = path;
   s.polynomial = polynomial;
+  if (polynomial_option && polynomial_option->count() > 0 && polynomial.empty())
+    throw Error("--polynomial is empty: give an expression in x, y, z");
   if (!box.empty()) {
     s.box = Box{{box[0], box[2], box[4]}, {box[1], box[3], box[5]}};
     if (polynomial.empty()) throw Error("--box only applies to --polynomial");
   }
+  if (!grid.empty() && file_type(path) != FileType::Vdb)
+    throw Error("--grid applies to .vdb files only");
   if (iso_option && iso_option->count() > 0) s.iso = iso;
   s.grid = grid;
   s.resolution = resolution;

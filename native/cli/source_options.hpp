@@ -16,7 +16,8 @@ struct SourceOptions {
   std::vector<double> box;
   double iso = 0.0;
   CLI::Option* iso_option = nullptr;  // iso counts only when given
-  std::string interior;               // "", "below", "above"
+  CLI::Option* polynomial_option = nullptr;
+  std::string interior;  // "", "below", "above"
   std::string grid;
   int resolution = SourceSpec{}.resolution;
   int smoothing = SourceSpec{}.smoothing;  // -1: the source's default

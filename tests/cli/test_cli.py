@@ -222,6 +222,150 @@ class ExtractTest(unittest.TestCase):
             self.assertTrue(json.load(f)["stats"]["non_generic"])
 
 
+# An octahedron: a closed mesh small enough to write by hand, in each text format.
+OCTAHEDRON_V = [(1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1)]
+OCTAHEDRON_F = [(0, 2, 4), (2, 1, 4), (1, 3, 4), (3, 0, 4), (2, 0, 5), (1, 2, 5), (3, 1, 5),
+                (0, 3, 5)]
+
+
+def octahedron(kind):
+    v, f = OCTAHEDRON_V, OCTAHEDRON_F
+    if kind == "off":
+        return ("OFF\n%d %d 0\n" % (len(v), len(f)) + "".join("%g %g %g\n" % p for p in v)
+                + "".join("3 %d %d %d\n" % t for t in f)).encode()
+    header = ("ply\nformat %s 1.0\nelement vertex %d\nproperty float x\nproperty float y\n"
+              "property float z\nelement face %d\nproperty list uchar int vertex_indices\n"
+              "end_header\n") % ("ascii" if kind == "ply" else "binary_little_endian",
+                                 len(v), len(f))
+    if kind == "ply":
+        return (header + "".join("%g %g %g\n" % p for p in v)
+                + "".join("3 %d %d %d\n" % t for t in f)).encode()
+    import struct
+    body = b"".join(struct.pack("<3f", *p) for p in v)
+    body += b"".join(struct.pack("<B3i", 3, *t) for t in f)
+    return header.encode() + body
+
+
+class HostileInputTest(unittest.TestCase):
+    """Input that crashed, hung or silently misled the tool (issue 13): each runs in a child
+    process with a time limit, so a regression fails its test instead of the suite."""
+
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def write(self, name, data):
+        path = os.path.join(self.tmp.name, name)
+        with open(path, "wb") as f:
+            f.write(data)
+        return path
+
+    def assertRefused(self, args, message):
+        r = subprocess.run([CLI, *args], capture_output=True, text=True, timeout=60)
+        self.assertGreater(r.returncode, 0, f"exit {r.returncode} (a signal is negative)")
+        self.assertIn("ridges: error:", r.stderr)
+        self.assertIn(message, r.stderr)
+
+    def test_the_intact_meshes_read(self):
+        for kind in ("off", "ply", "bply"):
+            path = self.write("whole." + ("ply" if kind == "bply" else kind), octahedron(kind))
+            r = run("extract", path, "--resolution", "64", "-o", os.path.join(self.tmp.name, "r.json"))
+            self.assertEqual(r.returncode, 0, kind + ": " + r.stderr)
+
+    def test_truncated_meshes_end_cleanly(self):
+        # Before: assimp aborted (OFF, ASCII PLY) or crashed (binary PLY) in post-processing.
+        # Cut anywhere, a file is read (what is left of it) or refused, never a signal.
+        for kind in ("off", "ply", "bply"):
+            data = octahedron(kind)
+            for end in range(8, len(data), 9):
+                path = self.write("cut." + ("ply" if kind == "bply" else kind), data[:end])
+                r = subprocess.run([CLI, "extract", path, "--resolution", "16", "-o",
+                                    os.path.join(self.tmp.name, "r.json")],
+                                   capture_output=True, text=True, timeout=60)
+                self.assertGreaterEqual(r.returncode, 0, f"{kind} cut at {end}: signal")
+                if r.returncode != 0:
+                    self.assertIn("ridges: error:", r.stderr, f"{kind} cut at {end}")
+
+    def test_broken_ply_headers_and_bodies_are_refused(self):
+        # Before: assimp's PLY reader looped forever on both.
+        data = octahedron("ply")
+        cut = self.write("header.ply", data[:data.index(b"end_header") - 5])
+        self.assertRefused(["extract", cut, "-o", os.path.join(self.tmp.name, "r.json")],
+                           "does not end")
+        flipped = bytearray(data)
+        flipped[data.index(b"end_header") + 14] ^= 0x40
+        path = self.write("flipped.ply", bytes(flipped))
+        self.assertRefused(["extract", path, "-o", os.path.join(self.tmp.name, "r.json")],
+                           "not a number")
+
+    def test_deeply_nested_polynomials_are_refused(self):
+        # Before: the recursive parser overflowed the stack.
+        for text in ("(" * 30000 + "x" + ")" * 30000, "-" * 60000 + "x"):
+            self.assertRefused(["extract", "--polynomial", text, "--box", "-1", "1", "-1", "1",
+                                "-1", "1", "-o", os.path.join(self.tmp.name, "r.json")], "nested")
+
+    def test_high_degree_polynomials_are_refused_before_expansion(self):
+        # Before: 17 s for the first, no end for the second.
+        for text in ("(x+y+z+1)^64", "((x+y+z+1)^64)^64"):
+            self.assertRefused(["extract", "--polynomial", text, "--box", "-1", "1", "-1", "1",
+                                "-1", "1", "-o", os.path.join(self.tmp.name, "r.json")],
+                               "degree 64")
+
+    def test_raw_sizes_that_wrap_around_are_refused(self):
+        # Before: the product wrapped to 0, matched the empty file, and the reader crashed.
+        path = self.write("empty.raw", b"")
+        size = ["--raw-size", "4194304", "4194304", "1048576", "--raw-type", "uint8"]
+        self.assertRefused(["extract", path, *size, "-o", os.path.join(self.tmp.name, "r.json")],
+                           "too large")
+        self.assertRefused(["convert", path, *size, os.path.join(self.tmp.name, "out.vdb")],
+                           "too large")
+
+    def test_steps_without_bound_are_refused(self):
+        # Before: --max-step 1e-12 and --seed-spacing 1e-9 ran until memory ran out.
+        for option, value in (("--max-step", "1e-12"), ("--seed-spacing", "1e-9"),
+                              ("--tolerance", "1e-300"), ("--max-step", "100")):
+            self.assertRefused(["extract", *SPHERE, option, value,
+                                "-o", os.path.join(self.tmp.name, "r.json")], option[2:].replace("-", "_"))
+
+    def test_probe_points_that_do_not_parse_are_errors(self):
+        # Before: the line was skipped and the output no longer lined up with the input.
+        points = self.write("p.txt", b"0 0 2\nnan 0 2\n0 2 0\n")
+        self.assertRefused(["probe", *SPHERE, "--points", points], "p.txt:2:")
+
+    def test_outputs_that_clash_or_misuse_stdout_are_refused(self):
+        out = os.path.join(self.tmp.name, "r.json")
+        self.assertRefused(["extract", *SPHERE, "-o", out, "--vtk", out], "the same file")
+        self.assertRefused(["extract", *SPHERE, "--vtk", "-"], "only -o writes to standard output")
+        self.assertFalse(os.path.exists("-"))
+        r = run("extract", "--polynomial", "x^2/4+y^2+z^2-1", "--box", "-3", "3", "-2", "2", "-2",
+                "2", "-o", out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(os.listdir(self.tmp.name), ["r.json"])  # no temporary left behind
+
+    def test_options_that_were_silently_ignored_are_refused(self):
+        out = os.path.join(self.tmp.name, "r.json")
+        self.assertRefused(["extract", "--polynomial", "", "--box", "-1", "1", "-1", "1", "-1", "1",
+                            "-o", out], "--polynomial is empty")
+        mesh = self.write("m.off", octahedron("off"))
+        self.assertRefused(["extract", mesh, "--grid", "density", "-o", out], "--grid applies")
+        self.assertRefused(["extract", *SPHERE, "--threads", "10000", "-o", out], "threads")
+        self.assertRefused(["extract", mesh, "--smoothing", "-5", "-o", out], "smoothing")
+
+    def test_degenerate_point_clouds_are_refused_clearly(self):
+        # Before: 4 points gave an empty VDB and exit 0; duplicated points "needed inf GB".
+        few = self.write("few.xyz", b"0 0 0\n1 0 0\n0 1 0\n0 0 1\n")
+        self.assertRefused(["convert", few, os.path.join(self.tmp.name, "few.vdb")], "no surface")
+        same = self.write("same.xyz", b"1 2 3\n" * 10)
+        self.assertRefused(["convert", same, os.path.join(self.tmp.name, "same.vdb")], "coincide")
+        pairs = self.write("pairs.xyz", b"".join(b"%d 0 0\n%d 0 0\n" % (i % 7, i % 7)
+                                                 for i in range(4)))
+        r = subprocess.run([CLI, "convert", pairs, os.path.join(self.tmp.name, "pairs.vdb")],
+                           capture_output=True, text=True, timeout=60)
+        self.assertNotIn("inf GB", r.stderr)
+
+
 class LibraryTest(unittest.TestCase):
     def test_only_the_c_abi_is_exported(self):
         r = subprocess.run(["nm", "-D", "--defined-only", LIBRARY], capture_output=True, text=True)

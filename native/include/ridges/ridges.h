@@ -42,10 +42,12 @@ RIDGES_API int ridges_probe_polynomial(const char* polynomial, const double box[
                                        int interior, const double* points, size_t count,
                                        double* out);
 
-/* ---- Extraction jobs (ABI version 2) ----------------------------------------------------
+/* ---- Extraction jobs (ABI version 3) ----------------------------------------------------
  * A job runs one extraction on a native thread of its own. Start it, poll it (or wait), then
  * fetch the result into buffers the caller allocated from ridges_job_counts, and free it.
- * A job handle may be used from any thread, but ridges_job_free must be the last call on it. */
+ * A job handle may be used from any thread, but ridges_job_free must be the last call on it:
+ * like free(), a handle used after it, or freed twice, is undefined behaviour (the caller owns
+ * the handle's life; the Python bindings clear theirs on free). */
 
 enum ridges_curvatures { RIDGES_MAX_RIDGES = 1, RIDGES_MIN_RIDGES = 2 };
 enum ridges_job_state {

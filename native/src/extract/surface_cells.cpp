@@ -61,6 +61,13 @@ SurfaceCells find_surface_cells(const Surface& s, const RunControl& control) {
   }
   out.field_min = *std::min_element(layer_min.begin(), layer_min.end());
   out.field_max = *std::max_element(layer_max.begin(), layer_max.end());
+  // A constant field straddles its own value everywhere: every cell would be kept and every
+  // "ridge" would be rounding noise.
+  if (out.field_min == out.field_max) {
+    std::ostringstream msg;
+    msg << "the field is constant (every value is " << out.field_min << "): it has no surface";
+    throw Error(msg.str());
+  }
   for (auto& layer : layers) out.retained.insert(out.retained.end(), layer.begin(), layer.end());
   if (out.retained.empty()) {
     std::ostringstream msg;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "ridges/error.hpp"
+#include "ridges/field/knot_vector.hpp"
 
 namespace ridges {
 
@@ -106,7 +107,9 @@ Polynomial Polynomial::power(int exponent) const {
 
 namespace {
 
-// Recursive-descent parser. Grammar:
+// Recursive-descent parser, bounded for hostile text: nesting deeper than kMaxNesting is refused
+// (the recursion would overflow the stack), and so is any product or power whose degree in a
+// variable would pass kMaxDegree, the most a field takes, before it is expanded. Grammar:
 //   expr  := term (('+' | '-') term)*
 //   term  := unary (('*' | '/') unary)*
 //   unary := ('+' | '-') unary | power
@@ -127,6 +130,33 @@ class Parser {
 
  private:
   static constexpr int kMaxExponent = 64;
+  static constexpr int kMaxNesting = 256;
+
+  // Counts the nesting of parentheses and unary signs while a rule recurses.
+  class Nested {
+   public:
+    explicit Nested(Parser& p) : p_(p) {
+      if (++p_.depth_ > kMaxNesting)
+        p_.fail("nested more than " + std::to_string(kMaxNesting) + " levels deep");
+    }
+    ~Nested() { --p_.depth_; }
+    Nested(const Nested&) = delete;
+    Nested& operator=(const Nested&) = delete;
+
+   private:
+    Parser& p_;
+  };
+
+  // Refuses, at `at`, a result whose degree in some variable would be `degrees`, above the limit.
+  void check_degrees(const Exponents& degrees, std::size_t at) {
+    static const char* const axes[] = {"x", "y", "z"};
+    for (int a = 0; a < 3; ++a)
+      if (degrees[a] > kMaxDegree) {
+        pos_ = at;
+        fail("degree " + std::to_string(degrees[a]) + " in " + axes[a] +
+             "; the highest supported B-spline degree is " + std::to_string(kMaxDegree));
+      }
+  }
 
   [[noreturn]] void fail(const std::string& what) const {
     throw Error("polynomial: at column " + std::to_string(pos_ + 1) + ": " + what + "\n  " +
@@ -160,7 +190,11 @@ class Parser {
     Polynomial p = unary();
     for (;;) {
       if (accept('*')) {
-        p = p * unary();
+        const std::size_t at = pos_ - 1;
+        const Polynomial q = unary();
+        const Exponents a = p.degrees(), b = q.degrees();
+        check_degrees({a[0] + b[0], a[1] + b[1], a[2] + b[2]}, at);
+        p = p * q;
       } else if (accept('/')) {
         const std::size_t at = pos_;
         Polynomial d = unary();
@@ -180,6 +214,7 @@ class Parser {
   }
 
   Polynomial unary() {
+    const Nested nested(*this);
     if (accept('-')) return unary().scaled(-1.0);
     if (accept('+')) return unary();
     return power();
@@ -199,6 +234,8 @@ class Parser {
     }
     skip_space();
     if (pos_ < text_.size() && text_[pos_] == '^') fail("write (a^b)^c: '^' does not chain");
+    const Exponents d = base.degrees();
+    check_degrees({d[0] * exponent, d[1] * exponent, d[2] * exponent}, start);
     return base.power(exponent);
   }
 
@@ -207,6 +244,7 @@ class Parser {
     if (pos_ == text_.size()) fail("expected a number, x, y, z or '(' but the text ends");
     const char ch = text_[pos_];
     if (ch == '(') {
+      const Nested nested(*this);
       ++pos_;
       Polynomial p = expr();
       if (!accept(')')) fail("expected ')'");
@@ -240,6 +278,7 @@ class Parser {
 
   std::string_view text_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -63,12 +64,33 @@ std::string result_to_obj(const ExtractionResult& result) {
   return out.str();
 }
 
+namespace {
+
+// Written beside the target and renamed over it: a failed write never leaves a truncated file
+// where a complete one is expected.
+template <typename Write>
+void write_atomically(const std::string& path, Write&& write) {
+  const std::string temporary = path + ".part";
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    if (!out) throw Error(path + ": cannot open for writing");
+    write(out);
+    out.close();
+    if (!out) {
+      std::remove(temporary.c_str());
+      throw Error(path + ": write failed (disk full?)");
+    }
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    throw Error(path + ": cannot replace it");
+  }
+}
+
+}  // namespace
+
 void write_text_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw Error(path + ": cannot open for writing");
-  out << text;
-  out.close();
-  if (!out) throw Error(path + ": write failed");
+  write_atomically(path, [&](std::ostream& out) { out << text; });
 }
 
 void check_writable(const std::string& path) {
@@ -85,16 +107,15 @@ void check_writable(const std::string& path) {
 }
 
 void write_ply(const SurfaceMesh& mesh, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw Error(path + ": cannot open for writing");
-  out.precision(9);
-  out << "ply\nformat ascii 1.0\ncomment Ridges: the isosurface the ridges lie on\n"
-      << "element vertex " << mesh.vertices.size() << "\nproperty float x\nproperty float y\n"
-      << "property float z\nelement face " << mesh.triangles.size()
-      << "\nproperty list uchar int vertex_indices\nend_header\n";
-  for (const Vec3& p : mesh.vertices) out << p.x << ' ' << p.y << ' ' << p.z << '\n';
-  for (const auto& t : mesh.triangles) out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
-  if (!out) throw Error(path + ": write failed");
+  write_atomically(path, [&](std::ostream& out) {
+    out.precision(9);
+    out << "ply\nformat ascii 1.0\ncomment Ridges: the isosurface the ridges lie on\n"
+        << "element vertex " << mesh.vertices.size() << "\nproperty float x\nproperty float y\n"
+        << "property float z\nelement face " << mesh.triangles.size()
+        << "\nproperty list uchar int vertex_indices\nend_header\n";
+    for (const Vec3& p : mesh.vertices) out << p.x << ' ' << p.y << ' ' << p.z << '\n';
+    for (const auto& t : mesh.triangles) out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+  });
 }
 
 }  // namespace ridges

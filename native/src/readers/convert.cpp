@@ -11,6 +11,15 @@
 
 namespace ridges {
 
+namespace {
+
+std::vector<std::string> write_volume(const VolumeData& volume, const std::string& output) {
+  write_volume_vdb(volume, output, "density", false);
+  return volume.notices;
+}
+
+}  // namespace
+
 std::vector<std::string> convert_to_vdb(const SourceSpec& in, const std::string& output,
                                         const RunControl& control) {
   if (file_extension(output) != ".vdb") throw Error(output + ": the output must be a .vdb file");
@@ -19,14 +28,11 @@ std::vector<std::string> convert_to_vdb(const SourceSpec& in, const std::string&
   MeshGrid g;
   switch (file_type(in.path)) {
     case FileType::Nrrd:
-      write_volume_vdb(read_nrrd(in.path), output, "density", false);
-      return {};
+      return write_volume(read_nrrd(in.path), output);
     case FileType::Nifti:
-      write_volume_vdb(read_nifti(in.path), output, "density", false);
-      return {};
+      return write_volume(read_nifti(in.path), output);
     case FileType::Raw:
-      write_volume_vdb(read_raw(in.path, in.raw), output, "density", false);
-      return {};
+      return write_volume(read_raw(in.path, in.raw), output);
     case FileType::Points:
       g = points_level_set(read_point_file(in.path), in, control);
       break;

@@ -22,6 +22,7 @@ LoadedSource volume_source(VolumeData&& v, const SourceSpec& spec, const std::st
   LoadedSource out;
   out.kind = kind;
   out.world_from_field = v.world_from_grid;
+  out.notices = v.notices;
   out.surface.interior = spec.interior.value_or(source_defaults(SourceKind::Volume).interior);
   if (spec.iso) {
     out.surface.iso = *spec.iso;

@@ -30,8 +30,8 @@ double narrow_band_bytes(double area, double voxel, double band_voxels) {
 void check_memory(double bytes, const std::string& what, const std::string& remedy) {
   const double available = 0.8 * physical_memory_bytes();
   if (bytes > available)
-    throw Error(what + ": at this resolution the distance field needs about " + gigabytes(bytes) +
-                ", more than this machine has (" + gigabytes(available) + " usable); " + remedy);
+    throw Error(what + " needs about " + gigabytes(bytes) + ", more than this machine has (" +
+                gigabytes(available) + " usable); " + remedy);
 }
 
 }  // namespace ridges

@@ -79,7 +79,8 @@ MeshGrid mesh_level_set(const TriangleMesh& mesh, const SourceSpec& spec,
   const double median_edge = lengths[lengths.size() / 2];
   const int width = std::clamp(static_cast<int>(std::lround(0.5 * median_edge / voxel)), 1, 4);
   const float half_width = static_cast<float>(spec.degree + 3 + 4 * (width - 1));
-  check_memory(narrow_band_bytes(area, voxel, 2 * half_width), "mesh", "lower --resolution");
+  check_memory(narrow_band_bytes(area, voxel, 2 * half_width),
+               "mesh: at this resolution the distance field", "lower --resolution");
 
   MeshGrid out;
   VdbInterrupter stop(control, "mesh to distance field");

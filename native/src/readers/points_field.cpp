@@ -39,7 +39,9 @@ double mean_spacing(const std::vector<Vec3>& pts, double cell) {
   for (std::size_t i = 0; i < pts.size(); i += stride) {
     double best = INFINITY;
     grid.for_each_near(pts[i], [&](int id, Vec3 q) {
-      if (static_cast<std::size_t>(id) != i) best = std::min(best, norm(q - pts[i]));
+      // Duplicates do not count: the nearest other point is the nearest distinct one.
+      const double d = norm(q - pts[i]);
+      if (static_cast<std::size_t>(id) != i && d > 0) best = std::min(best, d);
     });
     if (std::isfinite(best)) {
       sum += best;
@@ -74,8 +76,8 @@ MeshGrid points_level_set(const std::vector<Vec3>& pts, const SourceSpec& spec,
   const float half_width = static_cast<float>(spec.degree + 3);
   const double shell_area = 2.0 * ((hi.x - lo.x) * (hi.y - lo.y) + (hi.y - lo.y) * (hi.z - lo.z) +
                                    (hi.z - lo.z) * (hi.x - lo.x));
-  check_memory(narrow_band_bytes(shell_area, voxel, 2 * half_width), "point cloud",
-               "lower --resolution");
+  check_memory(narrow_band_bytes(shell_area, voxel, 2 * half_width),
+               "point cloud: at this resolution the distance field", "lower --resolution");
   for (const Vec3& p : pts) list.p.emplace_back(p.x, p.y, p.z);
   openvdb::FloatGrid::Ptr grid = openvdb::createLevelSet<openvdb::FloatGrid>(voxel, half_width);
   VdbInterrupter stop(control, "points to distance field");
@@ -83,6 +85,9 @@ MeshGrid points_level_set(const std::vector<Vec3>& pts, const SourceSpec& spec,
   raster.rasterizeSpheres(list);
   raster.finalize(true);
   control.check();  // the rasterizer returns early when interrupted
+  if (grid->activeVoxelCount() == 0)
+    throw Error("the point cloud gave no surface (" + std::to_string(pts.size()) +
+                " points): too few or too sparse");
   smooth_distance(*grid, smoothing_passes(spec, SourceKind::Points), 1, control);
   MeshGrid out;
   out.grid = grid;

@@ -1,10 +1,16 @@
 #include "vdb_field.hpp"
 
+#include "memory_guard.hpp"
 #include "ridges/error.hpp"
 #include "ridges/field/dense_grid.hpp"
 #include "vdb_coefficients.hpp"
 
 namespace ridges {
+
+namespace {
+constexpr int kMaxVdbIndex = 1 << 30;
+constexpr int kMaxVdbSpan = 1 << 24;
+}  // namespace
 
 template <typename GridT>
 LoadedSource vdb_grid_source(typename GridT::ConstPtr grid, int degree) {
@@ -22,6 +28,24 @@ LoadedSource vdb_grid_source(typename GridT::ConstPtr grid, int degree) {
 
   const openvdb::CoordBBox active = grid->evalActiveVoxelBoundingBox();
   if (active.empty()) throw Error("the VDB grid has no active voxels");
+  // Refused up front: index arithmetic near 2^31 would overflow, a span of millions of voxels
+  // means knot vectors of that length, and every active voxel may become a candidate cell.
+  static const char* const axes[] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    if (active.min()[a] < -kMaxVdbIndex || active.max()[a] > kMaxVdbIndex)
+      throw Error(
+          "the VDB grid has active voxels at index " +
+          std::to_string(active.min()[a] < -kMaxVdbIndex ? active.min()[a] : active.max()[a]) +
+          " along " + axes[a] + ", beyond +-2^30: not supported");
+    if (active.dim()[a] > kMaxVdbSpan)
+      throw Error("the VDB grid's active voxels span " + std::to_string(active.dim()[a]) +
+                  " voxels along " + axes[a] +
+                  " (at most 2^24 are supported): are there stray "
+                  "voxels far from the rest?");
+  }
+  check_memory(32.0 * static_cast<double>(grid->activeVoxelCount()), "the VDB grid",
+               "it has " + std::to_string(grid->activeVoxelCount()) +
+                   " active voxels (active tiles count in full); deactivate or prune them");
   // Pad by the degree so the domain reaches past the active region into the background.
   const int pad = degree + 2;
   const openvdb::Coord offset = active.min() - openvdb::Coord(pad);

@@ -2,6 +2,7 @@
 
 #include <openvdb/openvdb.h>
 
+#include <cmath>
 #include <filesystem>
 #include <mutex>
 
@@ -104,15 +105,24 @@ LoadedSource load_vdb(const std::string& path, const SourceSpec& spec) {
   const bool level_set = base->getGridClass() == openvdb::GRID_LEVEL_SET;
   double max_value = 0;
   bool any = false;
+  // Every active value must be finite (one inf voxel otherwise silently gives no ridges).
   auto note_max = [&](double v) {
+    if (!std::isfinite(v))
+      throw Error(path + ": grid '" + chosen->name + "' has a " +
+                  (std::isnan(v) ? "NaN" : "infinite") +
+                  " value among its active voxels; every value must be a finite number");
     max_value = any ? std::max(max_value, v) : v;
     any = true;
   };
   if (auto f = openvdb::gridPtrCast<openvdb::FloatGrid>(base)) {
     for (auto it = f->cbeginValueOn(); it; ++it) note_max(*it);
+    if (!std::isfinite(f->background()))
+      throw Error(path + ": grid '" + chosen->name + "' has a background that is not finite");
     out = vdb_grid_source<openvdb::FloatGrid>(f, spec.degree);
   } else if (auto d = openvdb::gridPtrCast<openvdb::DoubleGrid>(base)) {
     for (auto it = d->cbeginValueOn(); it; ++it) note_max(*it);
+    if (!std::isfinite(d->background()))
+      throw Error(path + ": grid '" + chosen->name + "' has a background that is not finite");
     out = vdb_grid_source<openvdb::DoubleGrid>(d, spec.degree);
   } else {
     openvdb::DoubleGrid::Ptr converted;

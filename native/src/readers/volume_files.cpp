@@ -5,6 +5,7 @@
 #include <teem/nrrd.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -37,6 +38,26 @@ void set_axes(VolumeData& v, const double A[3][3], Vec3 origin) {
 
 }  // namespace
 
+// A voxel size that is missing (NaN), zero or negative becomes 1, and the user is told.
+static double usable_spacing(double spacing, int axis, VolumeData& v) {
+  if (std::isfinite(spacing) && spacing > 0) return spacing;
+  static const char* const axes[] = {"x", "y", "z"};
+  v.notices.push_back(std::string("the voxel size along ") + axes[axis] + " is " +
+                      (std::isnan(spacing) ? "not given" : std::to_string(spacing)) + ": using 1");
+  return 1.0;
+}
+
+// Every reader refuses NaN and inf samples: a field with them has no usable surface near them,
+// and `convert` would pass them on to a VDB.
+static VolumeData finite_values(VolumeData v, const std::string& path) {
+  for (std::size_t i = 0; i < v.grid.values.size(); ++i)
+    if (!std::isfinite(v.grid.values[i]))
+      throw Error(path + ": sample " + std::to_string(i) + " is " +
+                  (std::isnan(v.grid.values[i]) ? "NaN" : "infinite") +
+                  "; every sample must be a finite number");
+  return v;
+}
+
 VolumeData read_nrrd(const std::string& path) {
   require_file(path);
   std::unique_ptr<Nrrd, Nrrd* (*)(Nrrd*)> nrrd(nrrdNew(), nrrdNuke);
@@ -65,7 +86,7 @@ VolumeData read_nrrd(const std::string& path) {
     if (n->spaceDim == 3 && std::isfinite(ax.spaceDirection[0])) {
       for (int r = 0; r < 3; ++r) A[r][a] = ax.spaceDirection[r];
     } else {
-      const double s = std::isfinite(ax.spacing) && ax.spacing > 0 ? ax.spacing : 1.0;
+      const double s = usable_spacing(ax.spacing, a, v);
       for (int r = 0; r < 3; ++r) A[r][a] = r == a ? s : 0.0;
     }
   }
@@ -76,7 +97,7 @@ VolumeData read_nrrd(const std::string& path) {
       static_cast<std::size_t>(v.grid.size[0]) * v.grid.size[1] * v.grid.size[2];
   v.grid.values.resize(count);
   for (std::size_t i = 0; i < count; ++i) v.grid.values[i] = nrrdDLookup[n->type](n->data, i);
-  return v;
+  return finite_values(std::move(v), path);
 }
 
 VolumeData read_nifti(const std::string& path) {
@@ -100,8 +121,8 @@ VolumeData read_nifti(const std::string& path) {
       origin[r] = m.m[r][3];
     }
   } else {
-    const double d[3] = {im->dx > 0 ? im->dx : 1.0, im->dy > 0 ? im->dy : 1.0,
-                         im->dz > 0 ? im->dz : 1.0};
+    const double d[3] = {usable_spacing(im->dx, 0, v), usable_spacing(im->dy, 1, v),
+                         usable_spacing(im->dz, 2, v)};
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) A[r][c] = r == c ? d[r] : 0.0;
     origin = {0, 0, 0};
@@ -144,7 +165,7 @@ VolumeData read_nifti(const std::string& path) {
     }
     v.grid.values[i] = slope * x + inter;
   }
-  return v;
+  return finite_values(std::move(v), path);
 }
 
 VolumeData read_raw(const std::string& path, const RawSpec& spec) {
@@ -165,13 +186,19 @@ VolumeData read_raw(const std::string& path, const RawSpec& spec) {
         spec.type + "')");
   for (int a = 0; a < 3; ++a)
     if (spec.size[a] <= 0) throw Error("raw volume: give its size with --raw-size NX NY NZ");
-  const std::size_t count = static_cast<std::size_t>(spec.size[0]) * spec.size[1] * spec.size[2];
+  // Checked products: a size whose product wraps around would pass the size check below.
+  std::uint64_t count = 1, needed = 0;
+  for (int a = 0; a < 3; ++a)
+    if (__builtin_mul_overflow(count, static_cast<std::uint64_t>(spec.size[a]), &count))
+      throw Error("raw volume: --raw-size is too large");
+  if (__builtin_mul_overflow(count, static_cast<std::uint64_t>(bytes), &needed))
+    throw Error("raw volume: --raw-size is too large");
   const std::uintmax_t file_size = std::filesystem::file_size(path);
-  if (file_size != count * bytes)
+  if (file_size != needed)
     throw Error(path + ": " + std::to_string(file_size) + " bytes, but " +
                 std::to_string(spec.size[0]) + "x" + std::to_string(spec.size[1]) + "x" +
                 std::to_string(spec.size[2]) + " " + spec.type + " needs " +
-                std::to_string(count * bytes));
+                std::to_string(needed));
   std::vector<unsigned char> raw(count * bytes);
   std::ifstream in(path, std::ios::binary);
   if (!in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size())))
@@ -219,7 +246,7 @@ VolumeData read_raw(const std::string& path, const RawSpec& spec) {
       decode(double{});
       break;
   }
-  return v;
+  return finite_values(std::move(v), path);
 }
 
 void write_volume_vdb(const VolumeData& volume, const std::string& path,

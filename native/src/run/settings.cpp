@@ -11,19 +11,20 @@ namespace ridges {
 const std::vector<SettingRange>& setting_ranges() {
   static const std::vector<SettingRange> table = {
       // Sources.
-      {"resolution", 8, 4096, false},                  // voxels along a mesh's longest side
-      {"smoothing", -1, 20, false},                    // Gaussian passes; -1: the kind's default
-      {"degree", kMinFieldDegree, kMaxDegree, false},  // B-spline degree of grid sources
-      // Extraction (lengths are fractions of the domain diagonal; 0: automatic).
-      {"tolerance", 0, 1, true},
-      {"max_step", 0, 1, false},
+      {"resolution", 8, 4096},                  // voxels along a mesh's longest side
+      {"smoothing", -1, 20},                    // Gaussian passes; -1: the kind's default
+      {"degree", kMinFieldDegree, kMaxDegree},  // B-spline degree of grid sources
+      // Extraction. Lengths are fractions of the domain diagonal; below these bounds a run
+      // either cannot meet its tolerance (rounding) or has no bound on its work.
+      {"tolerance", 1e-10, 0.1},
+      {"max_step", 1e-5, 1, false, true},
       {"max_turn", 0, 1, true},
-      {"seed_spacing", 0, 1, false},
-      {"min_length", 0, INFINITY, false},
-      {"min_strength", 0, INFINITY, false},
-      {"flat_curvature", 0, INFINITY, false},
-      {"threads", 0, 1024, false},
-      {"max_points_per_ridge", 2, 1e9, false},
+      {"seed_spacing", 1e-4, 1, false, true},
+      {"min_length", 0, INFINITY},
+      {"min_strength", 0, INFINITY},
+      {"flat_curvature", 0, INFINITY},
+      {"threads", 0, 1024},
+      {"max_points_per_ridge", 2, 1e9},
   };
   return table;
 }
@@ -38,11 +39,12 @@ namespace {
 
 void check(const char* name, double value) {
   const SettingRange r = *setting_range(name);
-  const bool ok = r.open ? (value > r.lo && value < r.hi) : (value >= r.lo && value <= r.hi);
+  const bool ok = (r.zero_is_automatic && value == 0) ||
+                  (r.open ? (value > r.lo && value < r.hi) : (value >= r.lo && value <= r.hi));
   if (ok) return;
   std::ostringstream msg;
   msg << name << " = " << value << " is out of range " << (r.open ? "(" : "[") << r.lo << ", "
-      << r.hi << (r.open ? ")" : "]");
+      << r.hi << (r.open ? ")" : "]") << (r.zero_is_automatic ? " (or 0: automatic)" : "");
   throw Error(msg.str());
 }
 

@@ -17,7 +17,8 @@ struct SurfaceCells {
   double field_min = 0, field_max = 0;  // bounds of f over the whole domain
 };
 
-// Throws ridges::Error ("no surface at this isovalue") when no cell holds the surface.
+// Throws ridges::Error ("no surface at this isovalue") when no cell holds the surface, and for a
+// constant field.
 SurfaceCells find_surface_cells(const Surface& s, const RunControl& control);
 
 }  // namespace ridges

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "ridges/field/dense_grid.hpp"
 #include "ridges/readers/load_source.hpp"
@@ -15,6 +16,7 @@ namespace ridges {
 struct VolumeData {
   DenseGrid grid;
   RigidMotion world_from_grid;
+  std::vector<std::string> notices;  // repairs the reader made (e.g. a missing voxel size)
 };
 
 VolumeData read_nrrd(const std::string& path);

@@ -14,7 +14,8 @@ namespace ridges {
 struct SettingRange {
   const char* name;  // as in ridges_params and the CLI (without "--", '_' for '-')
   double lo, hi;     // allowed: lo <= value <= hi, or lo < value < hi when open
-  bool open;
+  bool open = false;
+  bool zero_is_automatic = false;  // 0 is allowed too, and means "choose for me"
 };
 
 const std::vector<SettingRange>& setting_ranges();
