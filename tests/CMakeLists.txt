@@ -15,6 +15,8 @@ target_include_directories(ridges_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ridges_tests PRIVATE ridges_output ridges_run OpenVDB::openvdb GTest::gtest_main ridges_warnings)
 gtest_discover_tests(ridges_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
 
+add_subdirectory(fuzz)  # the fuzz targets as replay tools of their regression inputs
+
 add_executable(ridges_c_abi_test test_c_abi.c)
 target_link_libraries(ridges_c_abi_test PRIVATE ridges m ridges_warnings)
 target_include_directories(ridges_c_abi_test PRIVATE ${PROJECT_SOURCE_DIR}/native/include)

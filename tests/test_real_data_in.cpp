@@ -503,5 +503,64 @@ TEST(HostileInput, VdbGridsBeyondTheLimitsAreRefusedUpFront) {
   EXPECT_NE(refused(tile, "tile.vdb").find("active voxels"), std::string::npos);
 }
 
+// Far from the origin the digits stay (before: at 1e6 the umbilics vanished, because the origin
+// went into the knots or the Bernstein conversion): the same surface moved by 1e6 gives the same
+// umbilics, moved.
+TEST(HostileInput, SurfacesFarFromTheOriginKeepTheirUmbilics) {
+  const double shift = 1e6;
+  SourceSpec near, far;
+  near.polynomial = "x^2/9+y^2/4+z^2-1";
+  near.box = Box{{-3.3, -2.2, -1.1}, {3.3, 2.2, 1.1}};
+  far.polynomial = "(x-1e6)^2/9+(y-1e6)^2/4+(z-1e6)^2-1";
+  far.box = Box{{shift - 3.3, shift - 2.2, shift - 1.1}, {shift + 3.3, shift + 2.2, shift + 1.1}};
+  ExtractionResult a = extract_ridges(load_source(near).surface);
+  const LoadedSource far_source = load_source(far);
+  ExtractionResult b = extract_ridges(far_source.surface);
+  to_world(b, nullptr, far_source.world_from_field, std::nullopt);
+  ASSERT_EQ(a.umbilics.size(), 4u);
+  ASSERT_EQ(b.umbilics.size(), 4u);
+  // Written out, the far polynomial's constant term is 1e12/9, whose rounding (1.5e-5) moves the
+  // surface itself: the umbilics agree to what the input's digits define.
+  for (std::size_t i = 0; i < 4; ++i)
+    EXPECT_LT(norm(b.umbilics[i].position - Vec3{shift, shift, shift} - a.umbilics[i].position),
+              1e-4);
+  EXPECT_EQ(a.ridges.size(), b.ridges.size());
+
+  // A dense volume with its origin at 1e6: the field of f = x^2/9 + y^2/4 + z^2 sampled at 0.1.
+  TempDir tmp;
+  const int n[3] = {71, 51, 31};
+  std::vector<float> values;
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        const double x = -3.5 + 0.1 * i, y = -2.5 + 0.1 * j, z = -1.5 + 0.1 * k;
+        values.push_back(static_cast<float>(x * x / 9 + y * y / 4 + z * z));
+      }
+  {
+    std::ofstream raw(tmp.file("e.raw"), std::ios::binary);
+    raw.write(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(float));
+  }
+  auto volume = [&](double origin) {
+    SourceSpec spec;
+    spec.path = tmp.file("e.raw");
+    spec.raw.size = {n[0], n[1], n[2]};
+    spec.raw.type = "float32";
+    spec.raw.spacing = {0.1, 0.1, 0.1};
+    spec.raw.origin = {origin - 3.5, origin - 2.5, origin - 1.5};
+    spec.iso = 1.0;
+    spec.interior = Interior::Below;
+    const LoadedSource src = load_source(spec);
+    ExtractionResult r = extract_ridges(src.surface);
+    to_world(r, nullptr, src.world_from_field, std::nullopt);
+    return r;
+  };
+  const ExtractionResult c = volume(0), d = volume(shift);
+  ASSERT_EQ(c.umbilics.size(), 4u);
+  ASSERT_EQ(d.umbilics.size(), c.umbilics.size());
+  for (std::size_t i = 0; i < c.umbilics.size(); ++i)
+    EXPECT_LT(norm(d.umbilics[i].position - Vec3{shift, shift, shift} - c.umbilics[i].position),
+              1e-6);
+}
+
 }  // namespace
 }  // namespace ridges

@@ -246,6 +246,21 @@ def octahedron(kind):
     return header.encode() + body
 
 
+def tiny_nifti(n=6):
+    """A NIfTI-1 single file (.nii) of n^3 float32 samples of a Gaussian blob."""
+    import struct
+    values = [math.exp(-((i - 2.5) ** 2 + (j - 2.5) ** 2 + (k - 2.5) ** 2) / 4)
+              for k in range(n) for j in range(n) for i in range(n)]
+    hdr = bytearray(348)
+    struct.pack_into("<i", hdr, 0, 348)
+    struct.pack_into("<8h", hdr, 40, 3, n, n, n, 1, 1, 1, 1)   # dim
+    struct.pack_into("<hh", hdr, 70, 16, 32)                    # float32, 32 bits
+    struct.pack_into("<8f", hdr, 76, 1, 1, 1, 1, 0, 0, 0, 0)    # pixdim
+    struct.pack_into("<f", hdr, 108, 352)                       # vox_offset
+    hdr[344:348] = b"n+1\0"
+    return bytes(hdr) + b"\0\0\0\0" + b"".join(struct.pack("<f", v) for v in values)
+
+
 class HostileInputTest(unittest.TestCase):
     """Input that crashed, hung or silently misled the tool (issue 13): each runs in a child
     process with a time limit, so a regression fails its test instead of the suite."""
@@ -328,6 +343,27 @@ class HostileInputTest(unittest.TestCase):
                               ("--tolerance", "1e-300"), ("--max-step", "100")):
             self.assertRefused(["extract", *SPHERE, option, value,
                                 "-o", os.path.join(self.tmp.name, "r.json")], option[2:].replace("-", "_"))
+
+    def test_truncated_nifti_is_refused(self):
+        # Before: nifticlib only warned and the missing samples read as 0.
+        whole = tiny_nifti()
+        r = run("convert", self.write("whole.nii", whole), os.path.join(self.tmp.name, "w.vdb"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        cut = self.write("cut.nii", whole[:len(whole) - 300])
+        self.assertRefused(["convert", cut, os.path.join(self.tmp.name, "c.vdb")], "truncated")
+
+    def test_volumes_too_large_for_memory_are_refused_before_reading(self):
+        # Before: a 1500^3 NRRD was read in full (30 GB on a 24 GB machine). The header says
+        # 4000^3 floats: refused from the header alone, the (absent) data never read.
+        header = self.write("huge.nhdr", b"NRRD0004\ntype: float\ndimension: 3\n"
+                            b"sizes: 4000 4000 4000\nendian: little\nencoding: raw\n"
+                            b"data file: huge.raw\n")
+        self.write("huge.raw", b"")
+        self.assertRefused(["convert", header, os.path.join(self.tmp.name, "h.vdb")],
+                           "crop or downsample")
+        self.assertRefused(["convert", self.write("huge.raw", b""), "--raw-size", "4000", "4000",
+                            "4000", "--raw-type", "uint8", os.path.join(self.tmp.name, "r.vdb")],
+                           "bytes, but")
 
     def test_probe_points_that_do_not_parse_are_errors(self):
         # Before: the line was skipped and the output no longer lined up with the input.

@@ -105,6 +105,17 @@ Polynomial Polynomial::power(int exponent) const {
   return result;
 }
 
+Polynomial Polynomial::translated(Vec3 offset) const {
+  Polynomial out;
+  for (const auto& [e, c] : terms_) {
+    Polynomial term = constant(c);
+    for (int a = 0; a < 3; ++a)
+      if (e[a] > 0) term = term * (variable(a) + constant(offset[a])).power(e[a]);
+    out = out + term;
+  }
+  return out;
+}
+
 namespace {
 
 // Recursive-descent parser, bounded for hostile text: nesting deeper than kMaxNesting is refused

@@ -47,8 +47,16 @@ LoadedSource load_source(const SourceSpec& spec, const RunControl& control) {
     if (!spec.box)
       throw Error("a polynomial source needs a box (--box XMIN XMAX YMIN YMAX ZMIN ZMAX)");
     LoadedSource out;
+    // The field's frame sits at the box centre: a box far from the origin (x near 1e6) would
+    // otherwise lose the surface's digits in the Bernstein conversion.
+    const Box& box = *spec.box;
+    validate_box(box);
+    const Vec3 centre = 0.5 * (box.lo + box.hi);
+    Polynomial p = parse_polynomial(spec.polynomial);
+    if (centre.x != 0 || centre.y != 0 || centre.z != 0) p = p.translated(centre);
     out.surface.field = std::make_shared<BSplineField>(
-        make_polynomial_field(parse_polynomial(spec.polynomial), *spec.box));
+        make_polynomial_field(p, Box{box.lo - centre, box.hi - centre}));
+    out.world_from_field.t = centre;
     out.surface.iso = spec.iso.value_or(0.0);
     out.surface.interior = spec.interior.value_or(source_defaults(SourceKind::Polynomial).interior);
     out.kind = "polynomial";

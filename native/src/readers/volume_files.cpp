@@ -12,6 +12,7 @@
 #include <memory>
 #include <mutex>
 
+#include "memory_guard.hpp"
 #include "ridges/error.hpp"
 #include "vdb_files.hpp"
 
@@ -28,12 +29,10 @@ void set_axes(VolumeData& v, const double A[3][3], Vec3 origin) {
   Vec3 scale;
   split_rotation_scale(A, v.world_from_grid.R, scale);
   v.grid.spacing = scale;
-  // The grid's own frame: origin in it is R^T origin_world, world = R x + 0.
-  Vec3 o;
-  for (int i = 0; i < 3; ++i)
-    o[i] = v.world_from_grid.R[0][i] * origin.x + v.world_from_grid.R[1][i] * origin.y +
-           v.world_from_grid.R[2][i] * origin.z;
-  v.grid.origin = o;
+  // The origin goes into the rigid motion, not into the knots: knots near 1e6 would leave the
+  // B-spline evaluation a few digits (world = R x + origin, x from 0 in the grid's own frame).
+  v.grid.origin = {0, 0, 0};
+  v.world_from_grid.t = origin;
 }
 
 }  // namespace
@@ -58,17 +57,42 @@ static VolumeData finite_values(VolumeData v, const std::string& path) {
   return v;
 }
 
+// Every sample costs about this much on its way to a field (the file's copy, the grid's double,
+// the coefficients): what the memory check up front counts.
+constexpr double kBytesPerSample = 24;
+
+static void check_volume_memory(const std::string& path, double samples) {
+  check_memory(kBytesPerSample * samples, path,
+               "the volume has " + std::to_string(static_cast<long long>(samples)) +
+                   " samples: crop or downsample it");
+}
+
+// teem's error text, trimmed.
+static std::string nrrd_error() {
+  char* err = biffGetDone(NRRD);
+  std::string message = err ? err : "unknown error";
+  free(err);
+  while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
+  return message;
+}
+
 VolumeData read_nrrd(const std::string& path) {
   require_file(path);
-  std::unique_ptr<Nrrd, Nrrd* (*)(Nrrd*)> nrrd(nrrdNew(), nrrdNuke);
-  if (nrrdLoad(nrrd.get(), path.c_str(), nullptr)) {
-    char* err = biffGetDone(NRRD);
-    std::string message = err ? err : "unknown error";
-    free(err);
-    while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
-      message.pop_back();
-    throw Error(path + ": cannot read NRRD (" + message + ")");
+  {
+    // The header alone first: sizes are checked against memory before any data is read.
+    std::unique_ptr<Nrrd, Nrrd* (*)(Nrrd*)> header(nrrdNew(), nrrdNuke);
+    std::unique_ptr<NrrdIoState, NrrdIoState* (*)(NrrdIoState*)> io(nrrdIoStateNew(),
+                                                                    nrrdIoStateNix);
+    io->skipData = AIR_TRUE;
+    if (nrrdLoad(header.get(), path.c_str(), io.get()))
+      throw Error(path + ": cannot read NRRD (" + nrrd_error() + ")");
+    double samples = 1;
+    for (unsigned a = 0; a < header->dim; ++a) samples *= static_cast<double>(header->axis[a].size);
+    check_volume_memory(path, samples);
   }
+  std::unique_ptr<Nrrd, Nrrd* (*)(Nrrd*)> nrrd(nrrdNew(), nrrdNuke);
+  if (nrrdLoad(nrrd.get(), path.c_str(), nullptr))
+    throw Error(path + ": cannot read NRRD (" + nrrd_error() + ")");
   Nrrd* n = nrrd.get();
   // A leading axis of size 1 (a "channel") is allowed.
   int first = 0;
@@ -100,8 +124,35 @@ VolumeData read_nrrd(const std::string& path) {
   return finite_values(std::move(v), path);
 }
 
+// nifticlib reads a truncated image with the missing samples set to 0 and only a warning:
+// the data's bytes are counted first.
+static void require_complete_nifti(const std::string& path) {
+  std::unique_ptr<nifti_image, void (*)(nifti_image*)> hdr(nifti_image_read(path.c_str(), 0),
+                                                           nifti_image_free);
+  if (!hdr || !hdr->iname) throw Error(path + ": cannot read NIfTI header");
+  check_volume_memory(path, static_cast<double>(hdr->nvox));
+  const std::uint64_t needed =
+      static_cast<std::uint64_t>(hdr->nvox) * static_cast<std::uint64_t>(hdr->nbyper);
+  znzFile fp = znzopen(hdr->iname, "rb", nifti_is_gzfile(hdr->iname));
+  if (znz_isnull(fp)) throw Error(path + ": cannot open the NIfTI data");
+  std::uint64_t got = 0;
+  if (znzseek(fp, static_cast<znz_off_t>(hdr->iname_offset), SEEK_SET) >= 0) {
+    std::vector<char> buffer(1 << 20);
+    while (got < needed) {
+      const std::size_t n = znzread(buffer.data(), 1, buffer.size(), fp);
+      if (n == 0) break;
+      got += n;
+    }
+  }
+  znzclose(fp);
+  if (got < needed)
+    throw Error(path + ": the NIfTI data is truncated (" + std::to_string(got) + " of " +
+                std::to_string(needed) + " bytes)");
+}
+
 VolumeData read_nifti(const std::string& path) {
   require_file(path);
+  require_complete_nifti(path);
   std::unique_ptr<nifti_image, void (*)(nifti_image*)> img(nifti_image_read(path.c_str(), 1),
                                                            nifti_image_free);
   if (!img || !img->data) throw Error(path + ": cannot read NIfTI image");
@@ -199,6 +250,7 @@ VolumeData read_raw(const std::string& path, const RawSpec& spec) {
                 std::to_string(spec.size[0]) + "x" + std::to_string(spec.size[1]) + "x" +
                 std::to_string(spec.size[2]) + " " + spec.type + " needs " +
                 std::to_string(needed));
+  check_volume_memory(path, static_cast<double>(count));
   std::vector<unsigned char> raw(count * bytes);
   std::ifstream in(path, std::ios::binary);
   if (!in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size())))
@@ -206,7 +258,7 @@ VolumeData read_raw(const std::string& path, const RawSpec& spec) {
   VolumeData v;
   v.grid.size = spec.size;
   v.grid.spacing = spec.spacing;
-  v.grid.origin = spec.origin;
+  v.world_from_grid.t = spec.origin;  // as set_axes: the origin stays out of the knots
   v.grid.values.resize(count);
   const bool swap = spec.big_endian;  // this machine is little-endian
   auto decode = [&](auto sample) {

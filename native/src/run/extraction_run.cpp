@@ -1,5 +1,7 @@
 #include "ridges/run/extraction_run.hpp"
 
+#include <tbb/global_control.h>
+
 #include <algorithm>
 
 #include "ridges/error.hpp"
@@ -47,6 +49,10 @@ RunResult run_extraction(const RunRequest& request, const RunControl& control) {
   loading.check();
   std::optional<Placement> after = request.placement;
   LoadedSource source;
+  // The thread limit binds the conversions too (OpenVDB's run on TBB).
+  std::optional<tbb::global_control> limit;
+  if (request.options.threads > 0)
+    limit.emplace(tbb::global_control::max_allowed_parallelism, request.options.threads);
   if (request.mesh) {
     source = mesh_to_surface(after ? placed_mesh(*request.mesh, *after) : *request.mesh,
                              request.spec, loading);
@@ -55,6 +61,7 @@ RunResult run_extraction(const RunRequest& request, const RunControl& control) {
     source = load_source(request.spec, loading);
   }
   control.check();
+  limit.reset();
 
   RunResult run;
   run.options = request.options;

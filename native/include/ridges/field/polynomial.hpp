@@ -34,6 +34,8 @@ class Polynomial {
   Polynomial operator*(const Polynomial& other) const;
   Polynomial scaled(double factor) const;
   Polynomial power(int exponent) const;
+  // q(x) = p(x + offset): the same surface in a frame moved to `offset`.
+  Polynomial translated(Vec3 offset) const;
 
  private:
   void add_term(Exponents e, double c);

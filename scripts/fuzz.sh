@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Fuzzes every reader with libFuzzer (clang, ASan + UBSan) for a fixed number of inputs each,
+# from a fixed seed, so a run is repeatable: scripts/fuzz.sh [RUNS]   (default 4000 per target;
+# CI runs the default, a few minutes in all). A longer hunt: scripts/fuzz.sh 1000000, or run one
+# target by hand: build-fuzz/bin/fuzz_mesh_ply -max_total_time=3600 NEW_DIR build-fuzz/seeds/mesh_ply
+# Inputs that crash are saved as build-fuzz/crashes/<target>-*; copy each into
+# tests/fuzz/regressions/<target>/ once fixed: CTest replays them in every configuration.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+runs="${1:-4000}"
+scripts/setup.sh >/dev/null
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DRIDGES_FUZZ=ON >/dev/null
+cmake --build build-fuzz --parallel "$(nproc)" --target ridges_cli \
+  $(awk '{print "fuzz_" $1}' tests/fuzz/targets.txt)
+rm -rf build-fuzz/seeds build-fuzz/found build-fuzz/crashes
+mkdir -p build-fuzz/crashes
+python3 tests/fuzz/make_seeds.py build-fuzz/seeds build-fuzz/bin/ridges
+export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+failed=0
+while read -r name _; do
+  [ -n "$name" ] || continue
+  mkdir -p "build-fuzz/found/$name"
+  inputs=("build-fuzz/seeds/$name")
+  [ -d "tests/fuzz/regressions/$name" ] && inputs+=("tests/fuzz/regressions/$name")
+  start=$(date +%s)
+  if build-fuzz/bin/fuzz_"$name" -runs="$runs" -seed=1 -rss_limit_mb=3072 -timeout=20 \
+      -max_len=16384 -artifact_prefix="build-fuzz/crashes/$name-" "build-fuzz/found/$name" \
+      "${inputs[@]}" > "build-fuzz/$name.log" 2>&1; then
+    echo "fuzz $name: $runs inputs, no finding ($(( $(date +%s) - start )) s)"
+  else
+    echo "fuzz $name: FINDING, see build-fuzz/$name.log and build-fuzz/crashes/"
+    tail -n 30 "build-fuzz/$name.log"
+    failed=1
+  fi
+done < tests/fuzz/targets.txt
+rm -f /tmp/ridges-fuzz-*
+exit $failed
