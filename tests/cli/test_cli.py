@@ -289,6 +289,20 @@ class HostileInputTest(unittest.TestCase):
             r = run("extract", path, "--resolution", "64", "-o", os.path.join(self.tmp.name, "r.json"))
             self.assertEqual(r.returncode, 0, kind + ": " + r.stderr)
 
+    def test_a_ply_without_faces_is_a_point_cloud(self):
+        # assimp's validation step refuses meshes without faces: it must not be used.
+        n = 300
+        pts = []
+        for i in range(n):
+            t, p = math.acos(1 - 2 * (i + 0.5) / n), math.pi * (1 + 5 ** 0.5) * i
+            pts.append((math.sin(t) * math.cos(p), math.sin(t) * math.sin(p), math.cos(t)))
+        ply = ("ply\nformat ascii 1.0\nelement vertex %d\nproperty float x\nproperty float y\n"
+               "property float z\nend_header\n" % n) + "".join("%f %f %f\n" % q for q in pts)
+        path = self.write("cloud.ply", ply.encode())
+        r = run("convert", path, os.path.join(self.tmp.name, "cloud.vdb"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("point cloud", r.stderr)
+
     def test_truncated_meshes_end_cleanly(self):
         # Before: assimp aborted (OFF, ASCII PLY) or crashed (binary PLY) in post-processing.
         # Cut anywhere, a file is read (what is left of it) or refused, never a signal.

@@ -61,16 +61,24 @@ TriangleMesh read_mesh_file(const std::string& path) {
   if (!std::filesystem::exists(path)) throw Error(path + ": no such file");
   if (file_extension(path) == ".ply") check_ply(path);
   Assimp::Importer importer;
-  // Only validated, not post-processed: assimp's post-processing steps abort or crash on the
-  // inconsistent data of truncated files. Welding and triangulation are done here instead.
-  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+  // Not post-processed: assimp's post-processing steps (and its validation step, which also
+  // refuses vertex-only point clouds) abort or crash on the inconsistent data of truncated
+  // files. The loader's output is checked here; welding and triangulation are done below.
+  const aiScene* scene = importer.ReadFile(path, 0);
   if (!scene) throw Error(path + ": cannot read mesh (" + importer.GetErrorString() + ")");
+  const std::string broken = path + ": the mesh data is inconsistent (truncated file?)";
+  if (scene->mNumMeshes > 0 && !scene->mMeshes) throw Error(broken);
   for (unsigned mi = 0; mi < scene->mNumMeshes; ++mi) {
     const aiMesh* m = scene->mMeshes[mi];
-    for (unsigned f = 0; f < m->mNumFaces; ++f)
-      for (unsigned k = 0; k < m->mFaces[f].mNumIndices; ++k)
-        if (m->mFaces[f].mIndices[k] >= m->mNumVertices)
+    if (!m || (m->mNumVertices > 0 && !m->mVertices) || (m->mNumFaces > 0 && !m->mFaces))
+      throw Error(broken);
+    for (unsigned f = 0; f < m->mNumFaces; ++f) {
+      const aiFace& face = m->mFaces[f];
+      if (face.mNumIndices > 0 && !face.mIndices) throw Error(broken);
+      for (unsigned k = 0; k < face.mNumIndices; ++k)
+        if (face.mIndices[k] >= m->mNumVertices)
           throw Error(path + ": a face refers to a missing vertex (truncated file?)");
+    }
   }
   // Readers split a vertex wherever its normal or texture coordinate differs (UV seams, hard
   // edges), and files may hold several meshes: vertices at the same position are welded, or a
