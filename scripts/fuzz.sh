@@ -12,27 +12,40 @@ scripts/setup.sh >/dev/null
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DRIDGES_FUZZ=ON >/dev/null
 cmake --build build-fuzz --parallel "$(nproc)" --target ridges_cli \
-  $(awk '{print "fuzz_" $1}' tests/fuzz/targets.txt)
+  $(awk '!/^#/ {print "fuzz_" $1}' tests/fuzz/targets.txt)
 rm -rf build-fuzz/seeds build-fuzz/found build-fuzz/crashes
 mkdir -p build-fuzz/crashes
 python3 tests/fuzz/make_seeds.py build-fuzz/seeds build-fuzz/bin/ridges
-export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-failed=0
-while read -r name _; do
-  [ -n "$name" ] || continue
+# Allocations above 3 GB fail as std::bad_alloc (what a user gets as "out of memory") instead of
+# counting as findings; libFuzzer's own limits sit above that.
+export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:allocator_may_return_null=1:max_allocation_size_mb=3072
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+failed=0 passed=0 skipped=0
+while read -r name _ _ share; do
+  [ -n "$name" ] && [ "${name#\#}" = "$name" ] || continue
+  if [ "${share:-100}" = 0 ]; then
+    echo "fuzz $name: not in the bounded run (tests/fuzz/targets.txt says why)"
+    skipped=$((skipped + 1))
+    continue
+  fi
+  # Slow readers (assimp's OBJ: ~15 inputs/s under ASan) take a share of the runs.
+  target_runs=$(( runs * ${share:-100} / 100 ))
   mkdir -p "build-fuzz/found/$name"
   inputs=("build-fuzz/seeds/$name")
   [ -d "tests/fuzz/regressions/$name" ] && inputs+=("tests/fuzz/regressions/$name")
   start=$(date +%s)
-  if build-fuzz/bin/fuzz_"$name" -runs="$runs" -seed=1 -rss_limit_mb=3072 -timeout=20 \
+  if build-fuzz/bin/fuzz_"$name" -runs="$target_runs" -seed=1 -rss_limit_mb=4096 \
+      -malloc_limit_mb=4096 -timeout=20 \
       -max_len=16384 -artifact_prefix="build-fuzz/crashes/$name-" "build-fuzz/found/$name" \
       "${inputs[@]}" > "build-fuzz/$name.log" 2>&1; then
-    echo "fuzz $name: $runs inputs, no finding ($(( $(date +%s) - start )) s)"
+    echo "fuzz $name: $target_runs inputs, no finding ($(( $(date +%s) - start )) s)"
+    passed=$((passed + 1))
   else
     echo "fuzz $name: FINDING, see build-fuzz/$name.log and build-fuzz/crashes/"
     tail -n 30 "build-fuzz/$name.log"
-    failed=1
+    failed=$((failed + 1))
   fi
 done < tests/fuzz/targets.txt
 rm -f /tmp/ridges-fuzz-*
-exit $failed
+echo "fuzz: $passed passed, $failed failed, $skipped skipped"
+[ "$failed" -eq 0 ]

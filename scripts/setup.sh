@@ -4,7 +4,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config python3
-  clang-format
+  clang-format clang libclang-rt-14-dev
   libgtest-dev libgmock-dev googletest
   libcli11-dev nlohmann-json3-dev libtbb-dev
   libopenvdb-dev libboost-iostreams-dev libassimp-dev libnifti2-dev libteem-dev zlib1g-dev

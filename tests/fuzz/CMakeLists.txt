@@ -6,6 +6,9 @@ file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/targets.txt ridges_fuzz_targets)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/targets.txt)
 foreach(entry ${ridges_fuzz_targets})
+  if(entry MATCHES "^#")
+    continue()
+  endif()
   string(REPLACE " " ";" parts "${entry}")
   list(GET parts 0 name)
   list(GET parts 1 reader)
@@ -18,7 +21,9 @@ foreach(entry ${ridges_fuzz_targets})
     set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
     if(EXISTS ${regressions})
       add_test(NAME fuzz_regressions_${name} COMMAND fuzz_${name} ${regressions})
-      set_tests_properties(fuzz_regressions_${name} PROPERTIES LABELS fuzz TIMEOUT 300)
+      # Allocations above 3 GB fail (as a bad_alloc) instead of aborting under ASan.
+      set_tests_properties(fuzz_regressions_${name} PROPERTIES LABELS fuzz TIMEOUT 300
+        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=1:max_allocation_size_mb=3072")
     endif()
   endif()
   target_compile_definitions(fuzz_${name} PRIVATE RIDGES_FUZZ_READER="${reader}"

@@ -1,11 +1,15 @@
 // libFuzzer target for one reader, chosen at build time by RIDGES_FUZZ_READER: the input is
 // written to a file of the reader's type and read. Any exception derived from ridges::Error is
-// a clean refusal; a crash, a hang, a sanitizer report or any other exception is a finding.
+// a clean refusal, and so is std::bad_alloc (every front end turns it into "out of memory";
+// corrupt VDB files make OpenVDB ask for terabytes, refused by the allocator limit that
+// scripts/fuzz.sh and the replay tests set); a crash, a hang, a sanitizer report or any other
+// exception is a finding.
 #include <unistd.h>
 
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <new>
 #include <string>
 #include <string_view>
 
@@ -63,6 +67,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     read_input(data, size);
   } catch (const ridges::Error&) {
     // Refused with a message: the expected outcome for most inputs.
+  } catch (const std::bad_alloc&) {
+    // Refused by the allocator: the front ends say "out of memory".
   }
   return 0;
 }
