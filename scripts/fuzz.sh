@@ -13,13 +13,16 @@ CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWit
   -DRIDGES_FUZZ=ON >/dev/null
 cmake --build build-fuzz --parallel "$(nproc)" --target ridges_cli \
   $(awk '!/^#/ {print "fuzz_" $1}' tests/fuzz/targets.txt)
-rm -rf build-fuzz/seeds build-fuzz/found build-fuzz/crashes
-mkdir -p build-fuzz/crashes
-python3 tests/fuzz/make_seeds.py build-fuzz/seeds build-fuzz/bin/ridges
-# Allocations above 3 GB fail as std::bad_alloc (what a user gets as "out of memory") instead of
-# counting as findings; libFuzzer's own limits sit above that.
+# The sanitizer options of this run (not the caller's: scripts/test.sh sets leak checks, which
+# OpenVDB's process-lifetime allocations would trip in the seed conversion below).
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:allocator_may_return_null=1:max_allocation_size_mb=3072
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+rm -rf build-fuzz/seeds build-fuzz/found build-fuzz/crashes
+mkdir -p build-fuzz/crashes
+# The VDB seed is converted by this build's CLI, in which clang's UBSan flags a cast inside TBB's
+# concurrent_hash_map (OpenVDB's accessor registry, not our code): reported, not fatal, there.
+UBSAN_OPTIONS=print_stacktrace=0:halt_on_error=0 \
+  python3 tests/fuzz/make_seeds.py build-fuzz/seeds build-fuzz/bin/ridges 2>/dev/null
 failed=0 passed=0 skipped=0
 while read -r name _ _ share; do
   [ -n "$name" ] && [ "${name#\#}" = "$name" ] || continue

@@ -28,10 +28,18 @@ std::uintmax_t body_bytes(const std::string& path, std::uintmax_t header_bytes) 
   return size > header_bytes ? size - header_bytes : 0;
 }
 
+// A count from a file as text: it may be far beyond any integer type.
+std::string whole_number(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
 [[noreturn]] void too_many(const std::string& path, const std::string& what, double count,
                            std::uintmax_t bytes) {
-  throw Error(path + ": the header counts " + std::to_string(static_cast<long long>(count)) + " " +
-              what + ", more than its " + std::to_string(bytes) +
+  throw Error(path + ": the header counts " + whole_number(count) + " " + what +
+              ", more than its " + std::to_string(bytes) +
               " bytes of data can hold (truncated or corrupt file?)");
 }
 
@@ -192,8 +200,8 @@ TriangleMesh read_off(const std::string& path) {
     for (int k = 0; k < static_cast<int>(n); ++k) {
       const double index = t.number("a vertex index");
       if (index != std::floor(index) || index < 0 || index >= nv)
-        t.fail("a face refers to vertex " + std::to_string(static_cast<long long>(index)) +
-               ", but the file has " + std::to_string(static_cast<long long>(nv)));
+        t.fail("a face refers to vertex " + whole_number(index) + ", but the file has " +
+               whole_number(nv));
       corners.push_back(static_cast<std::int32_t>(index));
     }
     t.end_line();
