@@ -30,7 +30,7 @@ void Job::run(RunRequest request) {
     error_ = "cancelled";
     end = JobState::Cancelled;
   } catch (const std::bad_alloc&) {
-    error_ = "out of memory: the input or the options ask for more memory than this machine has";
+    error_ = kOutOfMemoryMessage;
   } catch (const std::exception& e) {
     error_ = e.what();
   } catch (...) {

@@ -18,8 +18,6 @@
 namespace {
 
 thread_local std::string last_error;
-constexpr const char* kOutOfMemory =
-    "out of memory: the input or the options ask for more memory than this machine has";
 
 template <typename Body>
 int guarded(Body&& body) {
@@ -28,7 +26,7 @@ int guarded(Body&& body) {
     last_error.clear();
     return RIDGES_OK;
   } catch (const std::bad_alloc&) {
-    last_error = kOutOfMemory;
+    last_error = ridges::kOutOfMemoryMessage;
   } catch (const std::exception& e) {
     last_error = e.what();
   } catch (...) {
@@ -114,10 +112,7 @@ int start_job(ridges_job** job, Build&& build) {
     if (!job) throw ridges::Error("null argument");
     ridges::RunRequest request;
     build(request);
-    // Refused here, before a thread starts, with the same rules as every front end.
-    ridges::validate_source_spec(request.spec);
-    ridges::validate_extraction_options(request.options);
-    if (request.placement) ridges::validate_placement(*request.placement);
+    ridges::validate_run_request(request);  // before a thread starts
     *job = new ridges_job(std::move(request));
   });
 }

@@ -6,6 +6,7 @@
 #include "convert_command.hpp"
 #include "extract_command.hpp"
 #include "probe_command.hpp"
+#include "ridges/error.hpp"
 #include "ridges/ridges.h"
 
 int main(int argc, char** argv) {
@@ -20,8 +21,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const std::bad_alloc&) {
-    std::cerr << "ridges: error: out of memory: the input or the options ask for more memory "
-                 "than this machine has\n";
+    std::cerr << "ridges: error: " << ridges::kOutOfMemoryMessage << '\n';
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "ridges: error: " << e.what() << '\n';

@@ -31,8 +31,6 @@ void run_probe(const ProbeOptions& options) {
   std::vector<ProbeSample> samples;
   try {
     samples = probe_points(source, points);
-  } catch (const Cancelled&) {
-    throw;
   } catch (const Error& e) {
     throw Error(options.points_path + ": " + e.what());
   }

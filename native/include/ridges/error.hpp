@@ -12,4 +12,8 @@ class Error : public std::runtime_error {
   explicit Error(const std::string& message) : std::runtime_error(message) {}
 };
 
+// What every front end says for a std::bad_alloc (the CLI, the C ABI's calls and its jobs).
+inline constexpr const char* kOutOfMemoryMessage =
+    "out of memory: the input or the options ask for more memory than this machine has";
+
 }  // namespace ridges

@@ -38,7 +38,7 @@ std::vector<std::string> convert_to_vdb(const SourceSpec& in, const std::string&
       break;
     case FileType::Mesh: {
       TriangleMesh mesh = read_mesh_file(in.path);
-      g = mesh.faces.empty() ? points_level_set(read_point_file(in.path), in, control)
+      g = mesh.faces.empty() ? points_level_set(vertices_of(mesh), in, control)
                              : mesh_level_set(mesh, in, control);
       break;
     }

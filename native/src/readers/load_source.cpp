@@ -88,7 +88,7 @@ LoadedSource load_source(const SourceSpec& spec, const RunControl& control) {
     case FileType::Mesh: {
       TriangleMesh mesh = read_mesh_file(spec.path);
       if (mesh.faces.empty() && file_extension(spec.path) == ".ply")
-        return points_to_surface(read_point_file(spec.path), spec, control);
+        return points_to_surface(vertices_of(mesh), spec, control);
       return mesh_to_surface(mesh, spec, control);
     }
     case FileType::Unknown:

@@ -23,6 +23,13 @@ std::string gigabytes(double bytes) {
 
 }  // namespace
 
+std::string count_text(double count) {
+  std::ostringstream s;
+  s.precision(17);
+  s << count;
+  return s.str();
+}
+
 double narrow_band_bytes(double area, double voxel, double band_voxels) {
   return 48.0 * area / (voxel * voxel) * band_voxels * 1.3;
 }

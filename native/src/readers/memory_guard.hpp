@@ -9,6 +9,10 @@ namespace ridges {
 // input, `remedy` the option to lower.
 void check_memory(double bytes, const std::string& what, const std::string& remedy);
 
+// A count read from a file, as text for a message: it may be far beyond any integer type (a
+// cast would be undefined behaviour).
+std::string count_text(double count);
+
 // A narrow band of `band_voxels` voxels of size `voxel` around a surface of `area`: ~48 bytes
 // per voxel (the float tree, the dilated candidate mask and the cell list).
 double narrow_band_bytes(double area, double voxel, double band_voxels);

@@ -10,8 +10,10 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
+#include "memory_guard.hpp"
 #include "ridges/error.hpp"
 #include "ridges/readers/file_type.hpp"
 
@@ -21,26 +23,25 @@ namespace {
 
 // assimp's readers trust the counts in a file's header: a PLY header cut short or an ASCII body
 // with stray bytes makes its PLY reader loop forever, and a count of 10^15 faces makes it
-// allocate gigabytes. Both formats' headers are read here first and their counts checked
-// against what the file's size can hold (each record takes at least a few bytes).
+// allocate gigabytes. PLY headers are checked here first, OFF is read here entirely; counts
+// are checked against what the file's size can hold (each record takes at least a few bytes).
 std::uintmax_t body_bytes(const std::string& path, std::uintmax_t header_bytes) {
   const std::uintmax_t size = std::filesystem::file_size(path);
   return size > header_bytes ? size - header_bytes : 0;
 }
 
-// A count from a file as text: it may be far beyond any integer type.
-std::string whole_number(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
+// The whole of `word` as a number (strtod's syntax, so "inf" and "nan" are numbers too).
+std::optional<double> number_token(const std::string& word) {
+  char* end = nullptr;
+  const double v = std::strtod(word.c_str(), &end);
+  if (word.empty() || end != word.c_str() + word.size()) return std::nullopt;
+  return v;
 }
 
 [[noreturn]] void too_many(const std::string& path, const std::string& what, double count,
                            std::uintmax_t bytes) {
-  throw Error(path + ": the header counts " + whole_number(count) + " " + what +
-              ", more than its " + std::to_string(bytes) +
-              " bytes of data can hold (truncated or corrupt file?)");
+  throw Error(path + ": the header counts " + count_text(count) + " " + what + ", more than its " +
+              std::to_string(bytes) + " bytes of data can hold (truncated or corrupt file?)");
 }
 
 std::size_t ply_type_size(const std::string& type) {
@@ -96,18 +97,13 @@ void check_ply(const std::string& path) {
     std::istringstream words(line);
     std::string word;
     while (words >> word) {
-      char* end = nullptr;
-      std::strtod(word.c_str(), &end);
-      if (end != word.c_str() + word.size())
+      if (!number_token(word))
         throw Error(path + ":" + std::to_string(number) + ": '" + word +
                     "' is not a number in the PLY body");
     }
   }
 }
 
-// OFF is read here, not by assimp, whose OFF loader crashes on malformed counts (found by
-// fuzzing): "[ST][C][N][4]OFF" (counts may follow on the same line), '#' comments, then
-// "vertices faces [edges]", vertex lines "x y z ..." and face lines "n i1 .. in ...".
 // Vertices at the same position become one (readers split them at UV seams and hard edges, and
 // files repeat them): otherwise a closed surface would read as open and lose its inside.
 TriangleMesh welded(const TriangleMesh& mesh) {
@@ -125,15 +121,17 @@ TriangleMesh welded(const TriangleMesh& mesh) {
   return out;
 }
 
+// OFF is read here, not by assimp, whose OFF loader crashes on malformed counts (found by
+// fuzzing): "[ST][C][N][4]OFF" (counts may follow on the same line), '#' comments, then
+// "vertices faces [edges]", vertex lines "x y z ..." and face lines "n i1 .. in ...".
 class OffTokens {
  public:
   explicit OffTokens(const std::string& path) : path_(path), in_(path, std::ios::binary) {
     if (!in_) throw Error(path + ": cannot open");
   }
-  // The next token of the current line, or of the next non-empty one when `same_line` is off.
-  bool next(std::string& word, bool same_line = false) {
+  // The next token, from the next non-empty line when the current one is used up.
+  bool next(std::string& word) {
     while (!(words_ >> word)) {
-      if (same_line) return false;
       std::string line;
       if (!std::getline(in_, line)) return false;
       ++line_;
@@ -145,12 +143,10 @@ class OffTokens {
   }
   double number(const char* what) {
     std::string word;
-    char* end = nullptr;
     if (!next(word)) fail(std::string("the file ends before ") + what);
-    const double v = std::strtod(word.c_str(), &end);
-    if (end != word.c_str() + word.size() || !std::isfinite(v))
-      fail(std::string("expected ") + what + ", found '" + word + "'");
-    return v;
+    const std::optional<double> v = number_token(word);
+    if (!v || !std::isfinite(*v)) fail(std::string("expected ") + what + ", found '" + word + "'");
+    return *v;
   }
   // Skips what is left of the current line (colours, texture coordinates).
   void end_line() {
@@ -200,8 +196,8 @@ TriangleMesh read_off(const std::string& path) {
     for (int k = 0; k < static_cast<int>(n); ++k) {
       const double index = t.number("a vertex index");
       if (index != std::floor(index) || index < 0 || index >= nv)
-        t.fail("a face refers to vertex " + whole_number(index) + ", but the file has " +
-               whole_number(nv));
+        t.fail("a face refers to vertex " + count_text(index) + ", but the file has " +
+               count_text(nv));
       corners.push_back(static_cast<std::int32_t>(index));
     }
     t.end_line();
@@ -273,10 +269,9 @@ std::vector<Vec3> read_xyz_text(const std::string& path, int max_columns) {
     std::string word;
     bool numbers = true;
     while (words >> word) {
-      char* end = nullptr;
-      const double v = std::strtod(word.c_str(), &end);
-      numbers &= end == word.c_str() + word.size() && std::isfinite(v);
-      values.push_back(v);
+      const std::optional<double> v = number_token(word);
+      numbers &= v && std::isfinite(*v);
+      values.push_back(v.value_or(0));
     }
     if (!numbers || values.size() < 3 || static_cast<int>(values.size()) > max_columns)
       throw Error(path + ":" + std::to_string(number) + ": expected " +
@@ -290,10 +285,14 @@ std::vector<Vec3> read_xyz_text(const std::string& path, int max_columns) {
 std::vector<Vec3> read_point_file(const std::string& path) {
   if (!std::filesystem::exists(path)) throw Error(path + ": no such file");
   if (file_type(path) == FileType::Points) return read_xyz_text(path, 6);
+  return vertices_of(read_mesh_file(path));
+}
+
+std::vector<Vec3> vertices_of(const TriangleMesh& mesh) {
   std::vector<Vec3> points;
-  const TriangleMesh m = read_mesh_file(path);
-  for (std::size_t i = 0; i + 2 < m.xyz.size(); i += 3)
-    points.push_back({m.xyz[i], m.xyz[i + 1], m.xyz[i + 2]});
+  points.reserve(mesh.xyz.size() / 3);
+  for (std::size_t i = 0; i + 2 < mesh.xyz.size(); i += 3)
+    points.push_back({mesh.xyz[i], mesh.xyz[i + 1], mesh.xyz[i + 2]});
   return points;
 }
 

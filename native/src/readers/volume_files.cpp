@@ -4,6 +4,7 @@
 #include <openvdb/openvdb.h>
 #include <teem/nrrd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -63,8 +64,7 @@ constexpr double kBytesPerSample = 24;
 
 static void check_volume_memory(const std::string& path, double samples) {
   check_memory(kBytesPerSample * samples, path,
-               "the volume has " + std::to_string(static_cast<long long>(samples)) +
-                   " samples: crop or downsample it");
+               "the volume has " + count_text(samples) + " samples: crop or downsample it");
 }
 
 // teem's error text, trimmed.
@@ -124,19 +124,18 @@ VolumeData read_nrrd(const std::string& path) {
   return finite_values(std::move(v), path);
 }
 
-// nifticlib reads a truncated image with the missing samples set to 0 and only a warning:
-// the data's bytes are counted first.
-static void require_complete_nifti(const std::string& path) {
-  std::unique_ptr<nifti_image, void (*)(nifti_image*)> hdr(nifti_image_read(path.c_str(), 0),
-                                                           nifti_image_free);
-  if (!hdr || !hdr->iname) throw Error(path + ": cannot read NIfTI header");
-  check_volume_memory(path, static_cast<double>(hdr->nvox));
-  const std::uint64_t needed =
-      static_cast<std::uint64_t>(hdr->nvox) * static_cast<std::uint64_t>(hdr->nbyper);
-  znzFile fp = znzopen(hdr->iname, "rb", nifti_is_gzfile(hdr->iname));
-  if (znz_isnull(fp)) throw Error(path + ": cannot open the NIfTI data");
+// The bytes of image data a NIfTI file holds after its header (at most `needed` are counted): the
+// file's size for a plain file; a compressed one is decompressed to count them.
+static std::uint64_t nifti_data_bytes(const nifti_image& hdr, std::uint64_t needed) {
+  const auto offset = static_cast<std::uint64_t>(std::max(0, hdr.iname_offset));
+  if (!nifti_is_gzfile(hdr.iname)) {
+    const std::uint64_t size = std::filesystem::file_size(hdr.iname);
+    return size > offset ? size - offset : 0;
+  }
+  znzFile fp = znzopen(hdr.iname, "rb", 1);
+  if (znz_isnull(fp)) return 0;
   std::uint64_t got = 0;
-  if (znzseek(fp, static_cast<znz_off_t>(hdr->iname_offset), SEEK_SET) >= 0) {
+  if (znzseek(fp, static_cast<znz_off_t>(offset), SEEK_SET) >= 0) {
     std::vector<char> buffer(1 << 20);
     while (got < needed) {
       const std::size_t n = znzread(buffer.data(), 1, buffer.size(), fp);
@@ -145,6 +144,19 @@ static void require_complete_nifti(const std::string& path) {
     }
   }
   znzclose(fp);
+  return got;
+}
+
+// nifticlib reads a truncated image with the missing samples set to 0 and only a warning: the
+// header is read first, for the memory check and to count the data's bytes.
+static void require_complete_nifti(const std::string& path) {
+  std::unique_ptr<nifti_image, void (*)(nifti_image*)> hdr(nifti_image_read(path.c_str(), 0),
+                                                           nifti_image_free);
+  if (!hdr || !hdr->iname) throw Error(path + ": cannot read NIfTI header");
+  check_volume_memory(path, static_cast<double>(hdr->nvox));
+  const std::uint64_t needed =
+      static_cast<std::uint64_t>(hdr->nvox) * static_cast<std::uint64_t>(hdr->nbyper);
+  const std::uint64_t got = nifti_data_bytes(*hdr, needed);
   if (got < needed)
     throw Error(path + ": the NIfTI data is truncated (" + std::to_string(got) + " of " +
                 std::to_string(needed) + " bytes)");

@@ -36,12 +36,16 @@ SourceInfo describe_source(const LoadedSource& source, const SourceSpec& spec) {
 
 }  // namespace
 
-RunResult run_extraction(const RunRequest& request, const RunControl& control) {
+void validate_run_request(const RunRequest& request) {
   validate_source_spec(request.spec);
-  validate_extraction_options(request.options);
-  if (request.flat_curvature && !(*request.flat_curvature >= 0))
-    throw Error("flat_curvature must be >= 0");
+  ExtractionOptions options = request.options;
+  if (request.flat_curvature) options.flat_curvature = *request.flat_curvature;
+  validate_extraction_options(options);
   if (request.placement) validate_placement(*request.placement);
+}
+
+RunResult run_extraction(const RunRequest& request, const RunControl& control) {
+  validate_run_request(request);
   // Loading and meshing take a share of the progress bar; extraction takes the rest.
   const double load_end = 0.1, extract_end = request.surface_mesh ? 0.9 : 1.0;
   const RunControl loading = control.part(0, load_end);
@@ -66,7 +70,6 @@ RunResult run_extraction(const RunRequest& request, const RunControl& control) {
   RunResult run;
   run.options = request.options;
   run.options.flat_curvature = request.flat_curvature.value_or(source.flat_curvature);
-  validate_extraction_options(run.options);
   run.result = extract_ridges(source.surface, run.options, control.part(load_end, extract_end));
   if (request.surface_mesh) {
     control.report("surface mesh", extract_end);

@@ -47,10 +47,8 @@ TriangleMesh placed_mesh(const TriangleMesh& mesh, const Placement& p) {
   out.faces = mesh.faces;
   out.xyz.resize(mesh.xyz.size());
   for (std::size_t v = 0; v + 2 < mesh.xyz.size(); v += 3) {
-    const double x = mesh.xyz[v], y = mesh.xyz[v + 1], z = mesh.xyz[v + 2];
-    for (int r = 0; r < 3; ++r)
-      out.xyz[v + r] =
-          static_cast<float>(p.m[r][0] * x + p.m[r][1] * y + p.m[r][2] * z + p.m[r][3]);
+    const Vec3 q = p.apply({mesh.xyz[v], mesh.xyz[v + 1], mesh.xyz[v + 2]});
+    for (int r = 0; r < 3; ++r) out.xyz[v + r] = static_cast<float>(q[r]);
   }
   return out;
 }

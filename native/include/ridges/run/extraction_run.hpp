@@ -46,6 +46,11 @@ struct RunResult {
   ExtractionOptions options;     // as used (flat_curvature resolved)
 };
 
+// Every setting of the request against run/settings.hpp's table, and the placement: throws
+// ridges::Error naming what is out of range. run_extraction calls it first; the C ABI calls it
+// when a job starts, so bad settings are refused before a thread exists.
+void validate_run_request(const RunRequest& request);
+
 // Throws ridges::Error for bad input and ridges::Cancelled through `control`, whose progress
 // runs over loading (0..0.1), extraction and the optional isosurface (the last 0.1).
 RunResult run_extraction(const RunRequest& request, const RunControl& control = {});
