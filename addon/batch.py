@@ -46,12 +46,15 @@ def parse(argv):
     # Extraction, as the panel's settings.
     p.add_argument("--iso", type=float)
     p.add_argument("--grid", default="")
-    p.add_argument("--resolution", type=int, default=128)
+    p.add_argument("--scale", type=float, default=0.0,
+                   help="feature scale in model units (closed meshes; 0: from the mesh)")
+    p.add_argument("--resolution", type=int, default=0)
     p.add_argument("--smoothing", type=int, default=-1)
     p.add_argument("--curvatures", default="BOTH", choices=["BOTH", "MAX", "MIN"])
     # Display, as the panel's settings.
     p.add_argument("--types", default="all",
                    help="comma-separated ridge types to show (max-crest,...,min-hyperbolic)")
+    p.add_argument("--min-confidence", type=float, default=0.5)
     p.add_argument("--min-length", type=float, default=0.0)
     p.add_argument("--min-strength", type=float, default=0.0)
     p.add_argument("--min-sharpness", type=float, default=0.0)
@@ -87,7 +90,9 @@ def load_addon():
 def configure(scene, args, result_types):
     s = scene.ridges
     s.curvatures = args.curvatures
+    s.scale = args.scale
     s.resolution = args.resolution
+    s.min_confidence = args.min_confidence
     s.smoothing = args.smoothing
     s.grid = args.grid
     if args.iso is not None:

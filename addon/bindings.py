@@ -39,6 +39,8 @@ class Params(ctypes.Structure):
         ("threads", ctypes.c_int),
         ("surface_mesh", ctypes.c_int),
         ("smoothing", ctypes.c_int),
+        ("scale", ctypes.c_double),
+        ("min_confidence", ctypes.c_double),
     ]
 
 
@@ -52,7 +54,8 @@ _P = ctypes.c_void_p
 _BUFFER_FIELDS = [
     "points", "offsets", "point_class", "k1", "k2", "residual", "curvature", "closed", "ends",
     "length", "strength", "sharpness", "umbilic_position", "umbilic_index", "umbilic_kind",
-    "umbilic_ridges", "umbilic_k", "surface_vertices", "surface_triangles",
+    "umbilic_ridges", "umbilic_k", "surface_vertices", "surface_triangles", "confidence",
+    "ridge_confidence", "umbilic_confidence",
 ]
 
 
@@ -243,6 +246,9 @@ class Job:
             "umbilic_k": np.empty(n_u, np.float64),
             "surface_vertices": np.empty((counts.surface_vertices, 3), np.float32),
             "surface_triangles": np.empty((counts.surface_triangles, 3), np.int32),
+            "confidence": np.empty(n_p, np.float64),
+            "ridge_confidence": np.empty(n_r, np.float64),
+            "umbilic_confidence": np.empty(n_u, np.float64),
         }
         buffers = Buffers(**{name: arrays[name].ctypes.data for name in _BUFFER_FIELDS})
         _check(lib.ridges_job_fetch(handle, ctypes.byref(buffers)))

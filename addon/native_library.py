@@ -5,7 +5,7 @@ import ctypes
 import os
 
 LIBRARY_NAME = "libridges.so"
-ABI_VERSION = 3
+ABI_VERSION = 4
 
 
 class LibraryError(RuntimeError):

@@ -45,9 +45,16 @@ class RidgesSettings(bpy.types.PropertyGroup):
         items=[("BOTH", "Both", "Ridges of k1 and of k2"),
                ("MAX", "Max", "Ridges of the larger curvature k1 only"),
                ("MIN", "Min", "Ridges of the smaller curvature k2 only")])
+    scale: FloatProperty(
+        name="Feature Scale", default=0.0, soft_max=10.0, precision=4, subtype="DISTANCE",
+        **_limits("scale"),
+        description="Closed meshes: the size of the smallest feature that counts, in the "
+                    "object's units (0: chosen from the mesh, a few edges or more where the "
+                    "mesh is noisy)")
     resolution: IntProperty(
-        name="Resolution", default=128, soft_min=16, soft_max=1024, **_limits("resolution", True),
-        description="Meshes: voxels of the distance field along the longest side")
+        name="Resolution", default=0, soft_max=1024, **_limits("resolution", True),
+        description="Meshes: knots of the field along the longest side (0: automatic, three "
+                    "per feature scale)")
     use_iso: BoolProperty(name="Isovalue", default=False,
                           description="Use this isovalue instead of the source's default")
     iso: FloatProperty(name="Isovalue", default=0.0,
@@ -84,6 +91,10 @@ class RidgesSettings(bpy.types.PropertyGroup):
     min_sharpness: FloatProperty(name="Min Sharpness", default=0.0, min=0.0, update=_redraw,
                                  description="Hide ridges whose sharpness (scale-free) is below "
                                              "this")
+    min_confidence: FloatProperty(
+        name="Min Confidence", default=0.5, min=0.0, max=1.0, update=_redraw,
+        description="Hide ridges and umbilics that stand out of the sampling's noise less than "
+                    "this (0: show everything; exact surfaces have confidence 1)")
     thickness: FloatProperty(name="Thickness", default=styles.DEFAULT_THICKNESS, min=0.0,
                              max=0.05, precision=4, step=0.01, update=_redraw,
                              description="Curve radius as a fraction of the domain diagonal "
@@ -99,13 +110,15 @@ class RidgesSettings(bpy.types.PropertyGroup):
 
     def filters(self):
         types = tuple(t for t in RIDGE_TYPES if getattr(self, "show_" + t.replace("-", "_")))
-        return Filters(self.min_length, self.min_strength, self.min_sharpness, types)
+        return Filters(self.min_length, self.min_strength, self.min_sharpness, types,
+                       self.min_confidence)
 
     def params(self):
         """Keyword arguments for bindings.make_params."""
         return dict(
             curvatures=self.curvatures,
             iso=self.iso if self.use_iso else None,
+            scale=self.scale,
             resolution=self.resolution,
             tolerance=self.tolerance,
             flat_curvature=self.flat_curvature if self.use_flat_curvature else None,

@@ -36,6 +36,9 @@ class RidgeResult:
     umbilic_k: np.ndarray
     surface_vertices: np.ndarray  # (V, 3), empty unless asked for
     surface_triangles: np.ndarray
+    confidence: np.ndarray = None          # (P,) 0..1
+    ridge_confidence: np.ndarray = None    # (R,)
+    umbilic_confidence: np.ndarray = None  # (U,)
     diagonal: float = 1.0         # of the field's domain: relative lengths refer to it
     notices: list = field(default_factory=list)
 
@@ -52,13 +55,27 @@ class Filters:
     min_strength: float = 0.0
     min_sharpness: float = 0.0
     types: tuple = RIDGE_TYPES
+    min_confidence: float = 0.0
+
+
+def _confident(values, count, minimum):
+    if values is None or minimum <= 0:
+        return np.ones(count, dtype=bool)
+    return values >= minimum
 
 
 def kept_ridges(result, filters):
     """Boolean mask over ridges that pass the filters."""
     return ((result.length >= filters.min_length * result.diagonal)
             & (result.strength >= filters.min_strength)
-            & (result.sharpness >= filters.min_sharpness))
+            & (result.sharpness >= filters.min_sharpness)
+            & _confident(result.ridge_confidence, result.ridge_count, filters.min_confidence))
+
+
+def kept_umbilics(result, filters):
+    """Boolean mask over umbilics that pass the confidence filter."""
+    return _confident(result.umbilic_confidence, len(result.umbilic_position),
+                      filters.min_confidence)
 
 
 def typed_polylines(result, filters=Filters()):

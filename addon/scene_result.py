@@ -7,7 +7,7 @@ import bpy
 import numpy as np
 
 from . import styles
-from .result import RIDGE_TYPES, Filters, typed_polylines
+from .result import RIDGE_TYPES, Filters, kept_umbilics, typed_polylines
 
 SOURCE_KEY = "ridges_source"  # collection property: the source object's name
 TYPE_KEY = "ridge_type"       # object property: one of RIDGE_TYPES, "umbilics" or "surface"
@@ -72,7 +72,16 @@ def redraw(collection, filters, thickness):
         if kind in RIDGE_TYPES:
             _fill_curve(obj.data, points4, shown.get(kind, []))
             obj.data.bevel_depth = thickness * result.diagonal * styles.thickness_factor(kind)
+        elif kind == "umbilics":
+            _fill_umbilics(obj.data, result.umbilic_position[kept_umbilics(result, filters)])
     return True
+
+
+def _fill_umbilics(mesh, positions):
+    mesh.clear_geometry()
+    mesh.vertices.add(len(positions))
+    mesh.vertices.foreach_set("co", positions.astype(np.float32).ravel())
+    mesh.update()
 
 
 def result_collections():
@@ -177,9 +186,6 @@ def build(scene, source_name, result, filters=Filters(), thickness=styles.DEFAUL
 
         # Umbilics: one vertex each, a small sphere instanced on every vertex.
         mesh = _new(bpy.data.meshes, f"{source_name} umbilics", created)
-        mesh.vertices.add(len(result.umbilic_position))
-        mesh.vertices.foreach_set("co", result.umbilic_position.astype(np.float32).ravel())
-        mesh.update()
         umbilics = _new(bpy.data.objects, f"{source_name} umbilics", created, mesh)
         umbilics[TYPE_KEY] = "umbilics"
         umbilics.instance_type = "VERTS"

@@ -33,7 +33,7 @@ class RIDGES_PT_extract(SidebarPanel, bpy.types.Panel):
             sub.active = s.use_iso
             sub.prop(s, "iso", text="")
         else:
-            col.prop(s, "resolution")
+            col.prop(s, "scale")
         col.prop(s, "surface_mesh")
         for name, (progress, stage) in operators.running.items():
             layout.label(text=f"{name}: {stage} {100 * progress:.0f} % (Esc cancels)",
@@ -53,6 +53,7 @@ class RIDGES_PT_display(SidebarPanel, bpy.types.Panel):
         col = layout.column()
         col.use_property_split = True
         col.prop(s, "thickness")
+        col.prop(s, "min_confidence")
         col.prop(s, "min_length")
         col.prop(s, "min_strength")
         col.prop(s, "min_sharpness")
@@ -80,6 +81,7 @@ class RIDGES_PT_advanced(SidebarPanel, bpy.types.Panel):
         sub = row.row()
         sub.active = s.use_flat_curvature
         sub.prop(s, "flat_curvature", text="")
+        col.prop(s, "resolution")
         col.prop(s, "smoothing")
         col.prop(s, "threads")
 

@@ -3,6 +3,7 @@
 #
 #   base      vectors, boxes, rigid motions, run control, errors      (no dependencies)
 #   field     B-spline fields and the sources that are fields          (polynomials, grids, .rbs)
+#   fit       least-squares B-spline fields from oriented surface samples (meshes)
 #   surface   the isosurface: projection, Monge jet
 #   extract   the stages: surface cells, seeds, umbilics, tracing, classification
 #   readers   data in: the only code with OpenVDB, assimp, teem, nifticlib
@@ -28,6 +29,10 @@ ridges_library(ridges_field
   src/field/bspline_model_file.cpp)
 target_link_libraries(ridges_field PUBLIC ridges_base)
 
+ridges_library(ridges_fit src/fit/spline_fit.cpp src/fit/surface_samples.cpp
+  src/fit/band_coefficients.cpp src/fit/mesh_measures.cpp)
+target_link_libraries(ridges_fit PUBLIC ridges_field TBB::tbb)
+
 ridges_library(ridges_surface src/surface/monge_jet.cpp src/surface/surface_projection.cpp)
 target_link_libraries(ridges_surface PUBLIC ridges_field)
 
@@ -45,10 +50,11 @@ ridges_library(ridges_extract
   src/extract/ridge_tracer.cpp
   src/extract/tracing.cpp
   src/extract/classification.cpp
+  src/extract/confidence.cpp
   src/extract/extract_ridges.cpp)
 target_link_libraries(ridges_extract PUBLIC ridges_surface TBB::tbb)
 
-foreach(lib ridges_base ridges_field ridges_surface ridges_extract)
+foreach(lib ridges_base ridges_field ridges_fit ridges_surface ridges_extract)
   set_target_properties(${lib} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 endforeach()
 
@@ -61,6 +67,7 @@ ridges_library(ridges_readers
   src/readers/memory_guard.cpp
   src/readers/mesh_files.cpp
   src/readers/distance_smoothing.cpp
+  src/readers/fitted_field.cpp
   src/readers/mesh_field.cpp
   src/readers/points_field.cpp
   src/readers/vdb_field.cpp
@@ -70,7 +77,7 @@ ridges_library(ridges_readers
   src/readers/convert.cpp)
 target_include_directories(ridges_readers SYSTEM PRIVATE ${TEEM_INCLUDE_DIR} ${NIFTI_INCLUDE_DIR}
   ${NIFTI_INCLUDE_DIR}/nifti)
-target_link_libraries(ridges_readers PUBLIC ridges_field
+target_link_libraries(ridges_readers PUBLIC ridges_field ridges_fit
   PRIVATE OpenVDB::openvdb assimp::assimp ${NIFTI_IO_LIBRARY} ${NIFTI_ZNZ_LIBRARY} ${TEEM_LIBRARY})
 
 ridges_library(ridges_meshing src/meshing/isosurface_mesh.cpp)

@@ -10,7 +10,8 @@ add_executable(ridges_tests
   test_grid_convergence.cpp
   test_extraction.cpp
   test_stages.cpp
-  test_real_data_in.cpp)
+  test_real_data_in.cpp
+  test_fit.cpp)
 target_include_directories(ridges_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ridges_tests PRIVATE ridges_output ridges_run OpenVDB::openvdb GTest::gtest_main ridges_warnings)
 gtest_discover_tests(ridges_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
@@ -46,6 +47,10 @@ if(NOT RIDGES_SANITIZE)
     add_test(NAME blender_addon
       COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender_tests.py
         ${BLENDER_EXECUTABLE} ${RIDGES_ADDON_ZIP} $<TARGET_FILE:ridges_cli>)
+    add_test(NAME blender_primitives
+      COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_primitives.py
+        ${BLENDER_EXECUTABLE} $<TARGET_FILE:ridges_cli>)
+    set_tests_properties(blender_primitives PROPERTIES TIMEOUT 600 LABELS blender)
     add_test(NAME blender_batch
       COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_batch.py
         ${BLENDER_EXECUTABLE} ${RIDGES_ADDON_ZIP})

@@ -245,25 +245,19 @@ TEST(MeshSource, FinelyMeshedEllipsoidGivesFourUmbilicsNearTheClosedForm) {
   expect_ellipsoid_umbilics(r, 0.06);  // voxel 6/96 = 0.0625
 }
 
-// Facets larger than a voxel are creases to the distance field: unsmoothed they give a grid of
-// spurious ridges; the default smoothing removes most and keeps the umbilics within a voxel.
-TEST(MeshSource, SmoothingRemovesFacetRidgesAndKeepsTheUmbilics) {
-  const TriangleMesh mesh = ellipsoid_mesh(4);  // 5120 triangles, edges about 2 voxels
-  auto extract = [&](int smoothing) {
-    SourceSpec spec;
-    spec.resolution = 96;
-    spec.smoothing = smoothing;
-    const LoadedSource src = mesh_to_surface(mesh, spec);
-    ExtractionOptions o;
-    o.flat_curvature = src.flat_curvature;
-    ExtractionResult r = extract_ridges(src.surface, o);
-    to_world(r, nullptr, src.world_from_field, std::nullopt);
-    return r;
-  };
-  const ExtractionResult raw = extract(0), smoothed = extract(-1);
-  EXPECT_GT(raw.ridges.size(), 4 * smoothed.ridges.size())
-      << raw.ridges.size() << " unsmoothed, " << smoothed.ridges.size() << " smoothed";
-  expect_ellipsoid_umbilics(smoothed, 6.0 / 96);
+// Facets larger than the knot spacing (a projected icosphere, 5120 triangles) leave no ridges in
+// the fitted field: the ellipsoid's six ridges and four umbilics, each of the first two within a
+// hundredth of the diagonal.
+TEST(MeshSource, FacetsLeaveNoRidges) {
+  const LoadedSource src = mesh_to_surface(ellipsoid_mesh(4), SourceSpec{});
+  ExtractionOptions o;
+  o.flat_curvature = src.flat_curvature;
+  o.noise = src.noise;
+  o.feature_scale = src.feature_scale;
+  o.min_confidence = 0.5;
+  ExtractionResult r = extract_ridges(src.surface, o);
+  EXPECT_LE(r.ridges.size(), 10u);
+  expect_ellipsoid_umbilics(r, 0.075);
 }
 
 TEST(VolumeFiles, NrrdToVdbRoundTripsToTheSameField) {

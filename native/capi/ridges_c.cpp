@@ -55,6 +55,7 @@ ridges::SourceSpec spec_from(const ridges_params& p) {
   spec.resolution = p.resolution;
   spec.degree = p.degree;
   spec.smoothing = p.smoothing;
+  spec.scale = p.scale;
   return spec;
 }
 
@@ -84,6 +85,7 @@ ridges::RunRequest request_from(const ridges_params& p, ridges::SourceSpec spec)
   e.min_length = p.min_length;
   e.min_strength = p.min_strength;
   e.threads = p.threads;
+  e.min_confidence = p.min_confidence;
   if (p.flat_curvature >= 0) r.flat_curvature = p.flat_curvature;
   r.surface_mesh = p.surface_mesh != 0;
   return r;
@@ -220,6 +222,8 @@ void ridges_params_init(ridges_params* p) {
   p->threads = e.threads;
   p->surface_mesh = 0;
   p->smoothing = s.smoothing;
+  p->scale = s.scale;
+  p->min_confidence = e.min_confidence;
 }
 
 int ridges_job_start_mesh(const float* xyz, size_t vertex_count, const int* triangles,
@@ -341,6 +345,7 @@ int ridges_job_fetch(const ridges_job* job, const ridges_buffers* b) {
       put(b->length, r, ridge.length);
       put(b->strength, r, ridge.strength);
       put(b->sharpness, r, ridge.sharpness);
+      put(b->ridge_confidence, r, ridge.confidence);
       for (std::size_t i = 0; i < ridge.points.size(); ++i, ++p) {
         put(b->points, 3 * p, ridge.points[i].x);
         put(b->points, 3 * p + 1, ridge.points[i].y);
@@ -349,6 +354,7 @@ int ridges_job_fetch(const ridges_job* job, const ridges_buffers* b) {
         put(b->k1, p, ridge.k1[i]);
         put(b->k2, p, ridge.k2[i]);
         put(b->residual, p, ridge.residual[i]);
+        put(b->confidence, p, ridge.point_confidence[i]);
       }
     }
     put(b->offsets, run.result.ridges.size(), p);
@@ -361,6 +367,7 @@ int ridges_job_fetch(const ridges_job* job, const ridges_buffers* b) {
       put(b->umbilic_kind, u, um.kind);
       put(b->umbilic_ridges, u, um.ridges);
       put(b->umbilic_k, u, um.k);
+      put(b->umbilic_confidence, u, um.confidence);
     }
     if (run.surface) {
       for (std::size_t v = 0; v < run.surface->vertices.size(); ++v) {

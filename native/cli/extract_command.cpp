@@ -14,6 +14,11 @@
 namespace ridges::cli {
 
 namespace {
+// What the CLI hides by default: ridges within about 1.2 sigma of the noise (confidence.hpp).
+constexpr double kDefaultMinConfidence = 0.5;
+}  // namespace
+
+namespace {
 
 struct ExtractCommandOptions {
   SourceOptions source;
@@ -100,6 +105,11 @@ void add_extract_command(CLI::App& app) {
                   "Drop ridges shorter than this (fraction of diagonal)")
       ->capture_default_str();
   cmd->add_option("--min-strength", e.min_strength, "Drop ridges weaker than this")
+      ->capture_default_str();
+  e.min_confidence = kDefaultMinConfidence;
+  cmd->add_option("--min-confidence", e.min_confidence,
+                  "Drop ridges and umbilics whose confidence (0..1: how far they stand out of "
+                  "the sampling's noise at the feature scale) is below this; 0 keeps everything")
       ->capture_default_str();
   o->flat_option = cmd->add_option(
       "--flat-curvature", e.flat_curvature,

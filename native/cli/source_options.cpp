@@ -22,13 +22,15 @@ void SourceOptions::add_to(CLI::App& command) {
                   "Interior side: below (f < a) or above (f > a); default per source")
       ->check(CLI::IsMember({"below", "above"}));
   command.add_option("--grid", grid, "VDB grid name (default: the first scalar grid)");
-  command
-      .add_option("--resolution", resolution,
-                  "Meshes and point clouds: voxels along the longest side")
-      ->capture_default_str();
+  command.add_option("--scale", scale,
+                     "Feature scale: the size of the smallest feature that counts, in model "
+                     "units (closed meshes; default: 3 median edge lengths)");
+  command.add_option("--resolution", resolution,
+                     "Advanced: knots along a mesh's longest side (default: two per feature "
+                     "scale; 128 for point clouds and open meshes)");
   command.add_option("--smoothing", smoothing,
-                     "Meshes and point clouds: Gaussian passes (one voxel) on the distance field "
-                     "(default 1 for meshes, 2 for point clouds; 0: none)");
+                     "Open meshes and point clouds: Gaussian passes (one voxel) on the distance "
+                     "field (default 1 for meshes, 2 for point clouds; 0: none)");
   command.add_option("--degree", degree, "B-spline degree of grid sources (3..7)")
       ->capture_default_str();
   command.add_option("--raw-size", raw_size, "Raw volumes: NX NY NZ")->expected(3);
@@ -54,6 +56,7 @@ SourceSpec SourceOptions::spec() const {
     throw Error("--grid applies to .vdb files only");
   if (iso_option && iso_option->count() > 0) s.iso = iso;
   s.grid = grid;
+  s.scale = scale;
   s.resolution = resolution;
   s.smoothing = smoothing;
   s.degree = degree;

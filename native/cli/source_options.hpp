@@ -20,6 +20,7 @@ struct SourceOptions {
   std::string interior;  // "", "below", "above"
   std::string grid;
   int resolution = SourceSpec{}.resolution;
+  double scale = SourceSpec{}.scale;
   int smoothing = SourceSpec{}.smoothing;  // -1: the source's default
   int degree = SourceSpec{}.degree;
   std::vector<int> raw_size;

@@ -162,15 +162,16 @@ class AddonTest(unittest.TestCase):
         types = self.result.RIDGE_TYPES
         self.assertEqual(sorted(k for k in typed if k in types), sorted(types))
 
-        # Umbilics: the closed form moved by the object's world matrix, within a voxel.
+        # Umbilics: the closed form moved by the object's world matrix, within 1 % of the
+        # diagonal (issue 11's measure for meshed surfaces).
         um = typed["umbilics"]
         self.assertEqual(um.instance_type, "VERTS")
         world = [obj.matrix_world @ Vector((p.x / A, p.y / B, p.z / C)) for p in umbilics_body()]
         got = [um.matrix_world @ v.co for v in um.data.vertices]
         self.assertEqual(len(got), 4)
-        voxel = 2 * A / bpy.context.scene.ridges.resolution
+        tolerance = 0.01 * 2 * (A * A + B * B + C * C) ** 0.5  # semi-axes A, B, C in world
         for p in got:
-            self.assertLess(min((p - w).length for w in world), voxel)
+            self.assertLess(min((p - w).length for w in world), tolerance)
 
         # The curves are the native result, split by type.
         native = self.native_result(obj)

@@ -59,7 +59,8 @@ def invoke_extract():
 
 
 # Stage names while a mesh becomes a field (run/extraction_run.cpp, readers/mesh_field.cpp).
-LOADING_STAGES = ("starting", "queued", "loading", "mesh to distance field", "smoothing")
+LOADING_STAGES = ("starting", "queued", "loading", "mesh to distance field", "smoothing",
+                  "fitting the field")
 
 
 def press_escape_and_wait(operators):

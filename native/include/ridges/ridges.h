@@ -17,7 +17,7 @@ extern "C" {
 #endif
 
 /* Bumped whenever a function or struct of this header changes. */
-#define RIDGES_ABI_VERSION 3
+#define RIDGES_ABI_VERSION 4
 
 enum ridges_status { RIDGES_OK = 0, RIDGES_ERROR = 1 };
 enum ridges_interior {
@@ -42,7 +42,7 @@ RIDGES_API int ridges_probe_polynomial(const char* polynomial, const double box[
                                        int interior, const double* points, size_t count,
                                        double* out);
 
-/* ---- Extraction jobs (ABI version 3) ----------------------------------------------------
+/* ---- Extraction jobs (ABI version 4) ----------------------------------------------------
  * A job runs one extraction on a native thread of its own. Start it, poll it (or wait), then
  * fetch the result into buffers the caller allocated from ridges_job_counts, and free it.
  * A job handle may be used from any thread, but ridges_job_free must be the last call on it:
@@ -83,7 +83,7 @@ typedef struct ridges_params {
   int has_iso;    /* 0: the source's default isovalue */
   double iso;
   int interior;          /* enum ridges_interior */
-  int resolution;        /* meshes and point clouds: voxels along the longest side (128) */
+  int resolution;        /* meshes and point clouds: knots along the longest side (0: automatic) */
   int degree;            /* B-spline degree of grid sources (5) */
   double tolerance;      /* 1e-6 */
   double max_step;       /* 0: automatic */
@@ -94,7 +94,9 @@ typedef struct ridges_params {
   double flat_curvature; /* < 0: the source's suggestion (0.5 for meshes, 0 otherwise) */
   int threads;           /* 0: all cores */
   int surface_mesh;      /* non-zero: also mesh the isosurface */
-  int smoothing;         /* meshes: Gaussian passes on the distance field (-1: automatic) */
+  int smoothing;         /* open meshes, points: Gaussian passes on the distance (-1: automatic) */
+  double scale;          /* feature scale in model units (closed meshes; 0: from the mesh) */
+  double min_confidence; /* drop ridges and umbilics below this confidence, 0..1 (0: keep all) */
 } ridges_params;
 
 RIDGES_API void ridges_params_init(ridges_params* params);
@@ -154,25 +156,28 @@ RIDGES_API int ridges_setting_range(const char* name, double* lo, double* hi, in
 /* Buffers for ridges_job_fetch; each may be NULL (not written). Sizes in elements: P points,
  * R ridges, U umbilics, V surface vertices, T surface triangles. */
 typedef struct ridges_buffers {
-  double* points;            /* 3 P, world coordinates */
-  long long* offsets;        /* R + 1: ridge r is points offsets[r] .. offsets[r+1]-1 */
-  signed char* point_class;  /* P, enum ridges_point_class */
-  double* k1;                /* P */
-  double* k2;                /* P */
-  double* residual;          /* P */
-  signed char* curvature;    /* R: 0 max (k1 ridge), 1 min (k2 ridge) */
-  signed char* closed;       /* R: 1 when closed (the first point is repeated at the end) */
-  signed char* ends;         /* 2 R, enum ridges_end_reason */
-  double* length;            /* R */
-  double* strength;          /* R */
-  double* sharpness;         /* R */
-  double* umbilic_position;  /* 3 U */
-  double* umbilic_index;     /* U: +0.5, -0.5 or 0 */
-  signed char* umbilic_kind; /* U, enum ridges_umbilic_kind */
-  int* umbilic_ridges;       /* U: 1 or 3, 0 when degenerate */
-  double* umbilic_k;         /* U: the common curvature */
-  float* surface_vertices;   /* 3 V */
-  int* surface_triangles;    /* 3 T */
+  double* points;             /* 3 P, world coordinates */
+  long long* offsets;         /* R + 1: ridge r is points offsets[r] .. offsets[r+1]-1 */
+  signed char* point_class;   /* P, enum ridges_point_class */
+  double* k1;                 /* P */
+  double* k2;                 /* P */
+  double* residual;           /* P */
+  signed char* curvature;     /* R: 0 max (k1 ridge), 1 min (k2 ridge) */
+  signed char* closed;        /* R: 1 when closed (the first point is repeated at the end) */
+  signed char* ends;          /* 2 R, enum ridges_end_reason */
+  double* length;             /* R */
+  double* strength;           /* R */
+  double* sharpness;          /* R */
+  double* umbilic_position;   /* 3 U */
+  double* umbilic_index;      /* U: +0.5, -0.5 or 0 */
+  signed char* umbilic_kind;  /* U, enum ridges_umbilic_kind */
+  int* umbilic_ridges;        /* U: 1 or 3, 0 when degenerate */
+  double* umbilic_k;          /* U: the common curvature */
+  float* surface_vertices;    /* 3 V */
+  int* surface_triangles;     /* 3 T */
+  double* confidence;         /* P: 0..1, how far the ridge stands out of the sampling's noise */
+  double* ridge_confidence;   /* R: length-weighted mean of its points' */
+  double* umbilic_confidence; /* U */
 } ridges_buffers;
 
 RIDGES_API int ridges_job_fetch(const ridges_job* job, const ridges_buffers* buffers);

@@ -9,6 +9,7 @@
 
 #include "ridges/error.hpp"
 #include "ridges/extract/classification.hpp"
+#include "ridges/extract/confidence.hpp"
 #include "ridges/extract/non_generic.hpp"
 #include "ridges/extract/seeds.hpp"
 #include "ridges/extract/surface_cells.hpp"
@@ -122,6 +123,8 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   timer.stage("cells");
 
   control.report("seeds", kSeedsStart);
+  const ConfidenceModel model{options.noise, options.feature_scale};
+  if (!model.exact()) plan.seeds.curvature_noise = model.curvature_noise();
   plan.seeds.gradient_floor =
       1e-9 * (result.cells.field_max - result.cells.field_min) / plan.diagonal;
   const SeedSet seeds =
@@ -163,15 +166,29 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   for (std::vector<Ridge>& ridges : traced.ridges) classify_ridges(ridges, plan.diagonal);
   timer.stage("classification");
 
+  for (std::vector<Ridge>& ridges : traced.ridges) assess_ridges(ridges, model);
+  assess_umbilics(umbilics.umbilics, model);
+  timer.stage("confidence");
+
   // The user's filters, in the user's units.
   for (std::vector<Ridge>& ridges : traced.ridges)
     for (Ridge& r : ridges) {
       if (r.points.size() < 2) continue;
       if (r.length < options.min_length * plan.diagonal || r.strength < options.min_strength)
         continue;
+      if (r.confidence < options.min_confidence) {
+        ++stats.ridges_below_confidence;
+        continue;
+      }
       result.ridges.push_back(std::move(r));
     }
-  result.umbilics = std::move(umbilics.umbilics);
+  for (Umbilic& u : umbilics.umbilics) {
+    if (u.confidence < options.min_confidence) {
+      ++stats.umbilics_below_confidence;
+      continue;
+    }
+    result.umbilics.push_back(u);
+  }
   timer.stage("finish");
   stats.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   control.report("done", 1);

@@ -223,6 +223,7 @@ Ridge RidgeTracer::trace(const RidgeJet& seed, Vec3 direction, const Umbilic* fr
     ridge.P.push_back(j.P);
     const bool at_umbilic = j.k == j.k_other;
     ridge.residual.push_back(at_umbilic ? 0.0 : j.distance_estimate() / o_.diagonal);
+    ridge.phi_slope.push_back(at_umbilic ? 0.0 : norm(j.grad_phi));
   }
   return ridge;
 }

@@ -20,6 +20,7 @@ struct UnitResult {
   std::vector<CriticalPointSeed> critical_points;
   std::vector<Vec3> umbilics;
   long long sub_cells = 0, surface_samples = 0, zero_gradient_samples = 0, umbilic_like_samples = 0;
+  long long flat_samples = 0, noise_umbilic_samples = 0;
   long long ridge_everywhere[2] = {0, 0};
 };
 
@@ -44,6 +45,12 @@ class UnitSeeds {
     sample.umbilic_like =
         m.k1 - m.k2 < 1e-6 * scale || std::max(std::abs(m.k1), std::abs(m.k2)) < o_.flat_curvature;
     if (sample.umbilic_like) ++out_.umbilic_like_samples;
+    // Flat within the noise too: where both curvatures are below it, k1 = k2 means nothing.
+    const bool flat =
+        std::max(std::abs(m.k1), std::abs(m.k2)) < std::max(o_.flat_curvature, o_.curvature_noise);
+    if (flat) ++out_.flat_samples;
+    if (!flat && m.k1 - m.k2 < std::max(1e-6 * scale, o_.curvature_noise))
+      ++out_.noise_umbilic_samples;
     for (int c = 0; c < 2; ++c)
       if (std::abs(c == 0 ? m.phi1 : m.phi2) < 1e-7 * scale * scale) ++out_.ridge_everywhere[c];
     return sample;
@@ -168,6 +175,8 @@ SeedSet find_seeds(const Surface& s, const SurfaceCells& cells, const SeedOption
     out.surface_samples += r.surface_samples;
     out.zero_gradient_samples += r.zero_gradient_samples;
     out.umbilic_like_samples += r.umbilic_like_samples;
+    out.flat_samples += r.flat_samples;
+    out.noise_umbilic_samples += r.noise_umbilic_samples;
     for (int c = 0; c < 2; ++c) out.ridge_everywhere[c] += r.ridge_everywhere[c];
   }
   return out;

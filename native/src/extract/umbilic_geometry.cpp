@@ -146,6 +146,7 @@ Umbilic classify_umbilic(const Surface& s, Vec3 position, double radius) {
   const double turning = loop_turning(psi, M_PI).total;
   const double index = turning / (2 * M_PI);
   const std::array<double, 4>& b = m0.b;
+  u.cubic = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2] + b[3] * b[3]);
   const double delta = 4 * (b[0] * b[2] - b[1] * b[1]) * (b[1] * b[3] - b[2] * b[2]) -
                        (b[0] * b[3] - b[1] * b[2]) * (b[0] * b[3] - b[1] * b[2]);
   if (std::abs(index - 0.5) < 0.1) {

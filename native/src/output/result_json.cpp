@@ -31,6 +31,8 @@ Json result_to_json(const ExtractionResult& result, const Json& source, const Js
     j["length"] = r.length;
     j["strength"] = r.strength;
     j["sharpness"] = r.sharpness;
+    j["confidence"] = r.confidence;
+    j["point_confidence"] = r.point_confidence;
     ridges.push_back(std::move(j));
   }
   doc["ridges"] = std::move(ridges);
@@ -40,7 +42,8 @@ Json result_to_json(const ExtractionResult& result, const Json& source, const Js
                         {"index", u.index},
                         {"kind", to_string(u.kind)},
                         {"ridges", u.ridges},
-                        {"k", u.k}});
+                        {"k", u.k},
+                        {"confidence", u.confidence}});
   doc["umbilics"] = std::move(umbilics);
   const ExtractionStats& s = result.stats;
   Json stages = Json::object();
@@ -61,6 +64,8 @@ Json result_to_json(const ExtractionResult& result, const Json& source, const Js
       {"surface_samples", s.surface_samples},
       {"zero_gradient_samples", s.zero_gradient_samples},
       {"umbilic_like_samples", s.umbilic_like_samples},
+      {"below_confidence",
+       {{"ridges", s.ridges_below_confidence}, {"umbilics", s.umbilics_below_confidence}}},
       {"non_generic", s.non_generic},
       {"notes", s.notes}};
   return doc;
@@ -100,6 +105,9 @@ Json parameters_json(const RunResult& run) {
               {"min_length", e.min_length},
               {"min_strength", e.min_strength},
               {"flat_curvature", e.flat_curvature},
+              {"feature_scale", e.feature_scale},
+              {"noise", e.noise},
+              {"min_confidence", e.min_confidence},
               {"threads", run.result.stats.threads}};
 }
 

@@ -3,12 +3,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
+#include <numbers>
 
 #include "distance_smoothing.hpp"
+#include "fitted_field.hpp"
 #include "memory_guard.hpp"
 #include "mesh_grids.hpp"
 #include "ridges/error.hpp"
+#include "ridges/fit/mesh_measures.hpp"
+#include "ridges/fit/surface_samples.hpp"
 #include "ridges/readers/source_defaults.hpp"
 #include "vdb_field.hpp"
 #include "vdb_files.hpp"
@@ -16,30 +21,37 @@
 
 namespace ridges {
 
-MeshGrid mesh_level_set(const TriangleMesh& mesh, const SourceSpec& spec,
-                        const RunControl& control) {
-  initialize_openvdb();
+namespace {
+
+// A mesh checked and measured once, for both of its fields.
+struct CheckedMesh {
+  std::vector<openvdb::Vec3s> points;
+  std::vector<openvdb::Vec3I> triangles;  // degenerate ones dropped
+  double area = 0, longest = 0, median_edge = 0;
+  bool closed_manifold = true;
+  std::size_t degenerate = 0;
+};
+
+CheckedMesh check_mesh(const TriangleMesh& mesh, const RunControl& control) {
   const std::size_t nv = mesh.xyz.size() / 3, nf = mesh.faces.size() / 3;
   if (mesh.xyz.size() % 3 || mesh.faces.size() % 3)
     throw Error("mesh arrays must hold 3 numbers per vertex and 3 indices per triangle");
   if (nv == 0 || nf == 0) throw Error("the mesh is empty (no vertices or no triangles)");
-  std::vector<openvdb::Vec3s> points(nv);
+  CheckedMesh out;
+  out.points.resize(nv);
   Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
   for (std::size_t v = 0; v < nv; ++v) {
     const Vec3 p{mesh.xyz[3 * v], mesh.xyz[3 * v + 1], mesh.xyz[3 * v + 2]};
     if (!is_finite(p)) throw Error("mesh vertex " + std::to_string(v) + " is not finite");
-    points[v] = openvdb::Vec3s(mesh.xyz[3 * v], mesh.xyz[3 * v + 1], mesh.xyz[3 * v + 2]);
+    out.points[v] = openvdb::Vec3s(mesh.xyz[3 * v], mesh.xyz[3 * v + 1], mesh.xyz[3 * v + 2]);
     for (int a = 0; a < 3; ++a) {
       lo[a] = std::min(lo[a], p[a]);
       hi[a] = std::max(hi[a], p[a]);
     }
   }
   // Triangles: indices checked; degenerate ones (repeated vertex or zero area) dropped.
-  std::vector<openvdb::Vec3I> triangles;
-  triangles.reserve(nf);
+  out.triangles.reserve(nf);
   std::map<std::pair<std::int32_t, std::int32_t>, int> edges;
-  double area = 0;
-  std::size_t degenerate = 0;
   for (std::size_t f = 0; f < nf; ++f) {
     if (f % 65536 == 0) control.check();
     const std::int32_t* t = &mesh.faces[3 * f];
@@ -47,58 +59,135 @@ MeshGrid mesh_level_set(const TriangleMesh& mesh, const SourceSpec& spec,
       if (t[k] < 0 || static_cast<std::size_t>(t[k]) >= nv)
         throw Error("triangle " + std::to_string(f) + " refers to vertex " + std::to_string(t[k]) +
                     ", but the mesh has " + std::to_string(nv));
-    const openvdb::Vec3s e1 = points[t[1]] - points[t[0]], e2 = points[t[2]] - points[t[0]];
+    const openvdb::Vec3s e1 = out.points[t[1]] - out.points[t[0]],
+                         e2 = out.points[t[2]] - out.points[t[0]];
     const double a = 0.5 * e1.cross(e2).length();
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || !(a > 0)) {
-      ++degenerate;
+      ++out.degenerate;
       continue;
     }
-    area += a;
-    triangles.emplace_back(t[0], t[1], t[2]);
+    out.area += a;
+    out.triangles.emplace_back(t[0], t[1], t[2]);
     for (int k = 0; k < 3; ++k) {
       std::int32_t a0 = t[k], b0 = t[(k + 1) % 3];
       if (a0 > b0) std::swap(a0, b0);
       ++edges[{a0, b0}];
     }
   }
-  if (triangles.empty()) throw Error("the mesh has only degenerate triangles");
-  bool closed_manifold = true;
-  for (const auto& [e, count] : edges) closed_manifold &= count == 2;
-
-  const double longest = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
-  if (!(longest > 0)) throw Error("the mesh is flat in every direction");
-  const double voxel = longest / spec.resolution;
-  // Facets much larger than a voxel are geometry to the distance field: their creases would come
-  // out as a grid of ridges. The smoothing then spans half the median edge (up to 4 voxels),
-  // and the narrow band widens so the filter never reaches its edge.
+  if (out.triangles.empty()) throw Error("the mesh has only degenerate triangles");
+  for (const auto& [e, count] : edges) out.closed_manifold &= count == 2;
+  out.longest = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+  if (!(out.longest > 0)) throw Error("the mesh is flat in every direction");
   std::vector<double> lengths;
   lengths.reserve(edges.size());
   for (const auto& [e, count] : edges)
-    lengths.push_back((points[e.first] - points[e.second]).length());
+    lengths.push_back((out.points[e.first] - out.points[e.second]).length());
   std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
-  const double median_edge = lengths[lengths.size() / 2];
-  const int width = std::clamp(static_cast<int>(std::lround(0.5 * median_edge / voxel)), 1, 4);
+  out.median_edge = lengths[lengths.size() / 2];
+  return out;
+}
+
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", v);
+  return text;
+}
+
+}  // namespace
+
+double mesh_noise(const MeshMeasures& m, double longest) {
+  // A polyhedron of a few faces (a cube) has corners, not noise.
+  return std::min(m.noise, kMaxNoise * longest);
+}
+
+MeshScales mesh_scales(const SourceSpec& spec, double longest, const MeshMeasures& m) {
+  MeshScales s;
+  // The smallest feature that stands out of the mesh's noise: where noise of the measured
+  // amplitude, smoothed at L, puts less than kNoiseShare of a typical third derivative
+  // (curvature^2) into phi (the confidence model of confidence.hpp, inverted). Clean meshes
+  // get a few edges; at least 1/400 and at most 1/4 of the model.
+  const double kappa = m.typical_curvature();
+  const double noise = mesh_noise(m, longest);
+  double noise_scale = 0;
+  if (kappa > 0 && noise > 0)
+    noise_scale = 2 * std::numbers::pi * std::cbrt(0.5 * noise / (kNoiseShare * kappa * kappa));
+  noise_scale = std::min(noise_scale, kMaxEdgesPerFeature * m.median_edge);
+  s.feature = spec.scale > 0 ? spec.scale
+                             : std::clamp(std::max(kEdgesPerFeature * m.median_edge, noise_scale),
+                                          longest / 400, longest / 4);
+  // Knots: three per feature (finer ones cost time and make the fit converge slowly, coarser
+  // ones cannot follow what the penalty leaves), within the resolutions a mesh needs.
+  s.voxel = spec.resolution > 0 ? longest / spec.resolution
+                                : std::clamp(s.feature / 3, longest / 320, longest / 16);
+  return s;
+}
+
+MeshScales finest_scales(double longest, const MeshMeasures& m) {
+  MeshScales s;
+  s.feature = std::clamp(kEdgesPerFeature * m.median_edge, longest / 400, longest / 4);
+  s.voxel = std::clamp(s.feature / 3, longest / 320, longest / 16);
+  return s;
+}
+
+namespace {
+
+FittedField fit_mesh(const CheckedMesh& m, const std::vector<Vec3>& vertices,
+                     const std::vector<std::array<std::int32_t, 3>>& triangles,
+                     const MeshScales& scales, const SourceSpec& spec, const RunControl& control) {
+  const float half_width = static_cast<float>(spec.degree + 3);
+  check_memory(narrow_band_bytes(m.area, scales.voxel, 2 * half_width),
+               "mesh: at this feature scale the distance field", "use a larger --scale");
+  openvdb::FloatGrid::Ptr level_set;
+  {
+    const RunControl part = control.part(0, 0.3);  // the interrupter keeps a reference
+    VdbInterrupter stop(part, "mesh to distance field");
+    const openvdb::math::Transform::Ptr xform =
+        openvdb::math::Transform::createLinearTransform(scales.voxel);
+    level_set = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(stop, *xform, m.points,
+                                                                   m.triangles, half_width);
+  }
+  control.check();
+  MeshSamplingOptions sampling;
+  // Samples one knot apart: the penalty acts only where there are samples (two knots apart
+  // gave the camel 2.4x the ridges).
+  sampling.spacing = scales.voxel;
+  return fit_level_set(*level_set, sample_mesh(vertices, triangles, sampling), scales.feature,
+                       spec.degree, control.part(0.3, 1));
+}
+
+}  // namespace
+
+MeshGrid mesh_level_set(const TriangleMesh& mesh, const SourceSpec& spec,
+                        const RunControl& control) {
+  initialize_openvdb();
+  const CheckedMesh m = check_mesh(mesh, control);
+  // The distance field alone (open meshes, `convert`): the resolution of old.
+  const double voxel = m.longest / (spec.resolution > 0 ? spec.resolution : 128);
+  // Facets much larger than a voxel are geometry to the distance field: their creases would come
+  // out as a grid of ridges. The smoothing then spans half the median edge (up to 4 voxels),
+  // and the narrow band widens so the filter never reaches its edge.
+  const int width = std::clamp(static_cast<int>(std::lround(0.5 * m.median_edge / voxel)), 1, 4);
   const float half_width = static_cast<float>(spec.degree + 3 + 4 * (width - 1));
-  check_memory(narrow_band_bytes(area, voxel, 2 * half_width),
+  check_memory(narrow_band_bytes(m.area, voxel, 2 * half_width),
                "mesh: at this resolution the distance field", "lower --resolution");
 
   MeshGrid out;
   VdbInterrupter stop(control, "mesh to distance field");
   const openvdb::math::Transform::Ptr xform =
       openvdb::math::Transform::createLinearTransform(voxel);
-  if (closed_manifold) {
-    out.grid = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(stop, *xform, points, triangles,
-                                                                  half_width);
+  if (m.closed_manifold) {
+    out.grid = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(stop, *xform, m.points,
+                                                                  m.triangles, half_width);
     out.iso = 0.0;
     const int passes = smoothing_passes(spec, SourceKind::Mesh);
     smooth_distance(*out.grid, passes, width, control);
     if (passes > 0 && width > 1)
-      out.notices.push_back("the mesh's edges (median " + std::to_string(median_edge) +
+      out.notices.push_back("the mesh's edges (median " + std::to_string(m.median_edge) +
                             ") are longer than a voxel (" + std::to_string(voxel) +
                             "): smoothed over " + std::to_string(width) + " voxels");
   } else {
     out.grid = openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(
-        stop, *xform, points, triangles, std::vector<openvdb::Vec4I>(), 2 * half_width);
+        stop, *xform, m.points, m.triangles, std::vector<openvdb::Vec4I>(), 2 * half_width);
     // Smoothing raises the field's minimum along the mesh; the isovalue keeps clear of it.
     const int passes = smoothing_passes(spec, SourceKind::Mesh);
     smooth_distance(*out.grid, passes, 1, control);
@@ -107,8 +196,8 @@ MeshGrid mesh_level_set(const TriangleMesh& mesh, const SourceSpec& spec,
         "the mesh is open or not manifold: using the unsigned distance, isovalue " +
         std::to_string(out.iso) + ": ridges lie on a thin shell around it");
   }
-  if (degenerate)
-    out.notices.push_back(std::to_string(degenerate) + " degenerate triangles were ignored");
+  if (m.degenerate)
+    out.notices.push_back(std::to_string(m.degenerate) + " degenerate triangles were ignored");
   return out;
 }
 
@@ -124,7 +213,56 @@ LoadedSource level_set_source(MeshGrid&& g, const SourceSpec& spec, SourceKind k
 
 LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
                              const RunControl& control) {
-  return level_set_source(mesh_level_set(mesh, spec, control), spec, SourceKind::Mesh);
+  initialize_openvdb();
+  const CheckedMesh m = check_mesh(mesh, control);
+  if (!m.closed_manifold)
+    return level_set_source(mesh_level_set(mesh, spec, control.part(0, 1)), spec, SourceKind::Mesh);
+
+  std::vector<Vec3> vertices(m.points.size());
+  for (std::size_t v = 0; v < vertices.size(); ++v)
+    vertices[v] = {m.points[v].x(), m.points[v].y(), m.points[v].z()};
+  std::vector<std::array<std::int32_t, 3>> triangles(m.triangles.size());
+  for (std::size_t f = 0; f < triangles.size(); ++f)
+    for (int k = 0; k < 3; ++k) triangles[f][k] = static_cast<std::int32_t>(m.triangles[f][k]);
+  const MeshMeasures measures = measure_mesh(vertices, triangles);
+  const double noise = mesh_noise(measures, m.longest);
+  std::vector<std::string> out_notices;
+
+  // Closed: the exact distance's narrow band, refitted to the mesh (fitted_field.hpp). Where the
+  // noise-driven scale loses parts (thin legs, fingers) or detail (the fit strays from the mesh
+  // by more than its noise), the scale is halved, down to a few edges.
+  MeshScales scales = mesh_scales(spec, m.longest, measures);
+  FittedField fit = fit_mesh(m, vertices, triangles, scales, spec, control.part(0, 0.5));
+  const MeshScales finest = finest_scales(m.longest, measures);
+  for (double part = 0.5; spec.scale <= 0 && spec.resolution <= 0 &&
+                          finest.feature < scales.feature &&
+                          (fit.report.lost_share > kLostShare ||
+                           fit.report.rms_offset > kDetailRatio * std::max(noise, 1e-300));) {
+    // Half the scale each time, down to a few edges (each fit costs about 4x the last).
+    scales.feature = std::max(0.5 * scales.feature, finest.feature);
+    scales.voxel = std::clamp(scales.feature / 3, m.longest / 320, m.longest / 16);
+    const double next = part + 0.5 * (1 - part);
+    fit = fit_mesh(m, vertices, triangles, scales, spec, control.part(part, next));
+    part = next;
+  }
+  if (fit.report.lost_share > kLostShare)
+    out_notices.push_back(number(100 * fit.report.lost_share) + " % of the mesh lies more than " +
+                          number(0.25 * scales.feature) +
+                          " from the field: parts thinner than about the feature scale " +
+                          number(scales.feature) + " are lost (a smaller --scale keeps them)");
+
+  LoadedSource out;
+  out.surface.field = fit.field;
+  out.surface.iso = spec.iso.value_or(0.0);
+  out.surface.interior = spec.interior.value_or(source_defaults(SourceKind::Mesh).interior);
+  out.kind = "mesh";
+  out.flat_curvature = source_defaults(SourceKind::Mesh).flat_curvature;
+  out.feature_scale = scales.feature;
+  out.noise = noise;
+  out.notices = std::move(out_notices);
+  if (m.degenerate)
+    out.notices.push_back(std::to_string(m.degenerate) + " degenerate triangles were ignored");
+  return out;
 }
 
 }  // namespace ridges

@@ -4,6 +4,7 @@
 
 #include <openvdb/openvdb.h>
 
+#include "ridges/fit/mesh_measures.hpp"
 #include "ridges/readers/mesh_source.hpp"
 #include "ridges/readers/source_defaults.hpp"
 
@@ -14,6 +15,25 @@ struct MeshGrid {
   double iso = 0;
   std::vector<std::string> notices;
 };
+
+// The feature scale and the knot spacing of a mesh's field (SourceSpec::scale, ::resolution;
+// 0 chooses from the mesh).
+inline constexpr double kEdgesPerFeature = 3;
+inline constexpr double kNoiseShare = 0.05;
+inline constexpr double kMaxNoise = 2e-3;  // of the longest side
+inline constexpr double kMaxEdgesPerFeature = 25;
+// A fit that leaves more than this share of the mesh far from its surface lost parts of it.
+inline constexpr double kLostShare = 1e-3;
+// A fit farther from the mesh (rms) than this many times its noise smoothed away real detail.
+inline constexpr double kDetailRatio = 3;
+struct MeshScales {
+  double feature = 0, voxel = 0;
+};
+MeshScales mesh_scales(const SourceSpec& spec, double longest, const MeshMeasures& measures);
+// The scale of a few edges (the floor of mesh_scales): what a fit that lost parts retries with.
+MeshScales finest_scales(double longest, const MeshMeasures& measures);
+// The measured noise, at most kMaxNoise of the model (a few-face polyhedron has corners).
+double mesh_noise(const MeshMeasures& measures, double longest);
 
 MeshGrid mesh_level_set(const TriangleMesh& mesh, const SourceSpec& spec,
                         const RunControl& control);

@@ -70,6 +70,8 @@ RunResult run_extraction(const RunRequest& request, const RunControl& control) {
   RunResult run;
   run.options = request.options;
   run.options.flat_curvature = request.flat_curvature.value_or(source.flat_curvature);
+  run.options.noise = source.noise;
+  run.options.feature_scale = source.feature_scale;
   run.result = extract_ridges(source.surface, run.options, control.part(load_end, extract_end));
   if (request.surface_mesh) {
     control.report("surface mesh", extract_end);

@@ -11,7 +11,8 @@ namespace ridges {
 const std::vector<SettingRange>& setting_ranges() {
   static const std::vector<SettingRange> table = {
       // Sources.
-      {"resolution", 8, 4096},                  // voxels along a mesh's longest side
+      {"scale", 0, INFINITY, true, true},       // feature scale, model units
+      {"resolution", 8, 4096, false, true},     // voxels along a mesh's longest side
       {"smoothing", -1, 20},                    // Gaussian passes; -1: the kind's default
       {"degree", kMinFieldDegree, kMaxDegree},  // B-spline degree of grid sources
       // Extraction. Lengths are fractions of the domain diagonal; below these bounds a run
@@ -25,6 +26,9 @@ const std::vector<SettingRange>& setting_ranges() {
       {"flat_curvature", 0, INFINITY},
       {"threads", 0, 1024},
       {"max_points_per_ridge", 2, 1e9},
+      {"min_confidence", 0, 1},
+      {"noise", 0, INFINITY},
+      {"feature_scale", 0, INFINITY},
   };
   return table;
 }
@@ -51,6 +55,7 @@ void check(const char* name, double value) {
 }  // namespace
 
 void validate_source_spec(const SourceSpec& s) {
+  check("scale", s.scale);
   check("resolution", s.resolution);
   check("smoothing", s.smoothing);
   check("degree", s.degree);
@@ -67,6 +72,9 @@ void validate_extraction_options(const ExtractionOptions& o) {
   check("flat_curvature", o.flat_curvature);
   check("threads", o.threads);
   check("max_points_per_ridge", o.max_points_per_ridge);
+  check("min_confidence", o.min_confidence);
+  check("noise", o.noise);
+  check("feature_scale", o.feature_scale);
   if (!o.max_ridges && !o.min_ridges) throw Error("no curvature selected (max, min or both)");
 }
 

@@ -23,6 +23,12 @@ struct ExtractionOptions {
   // or umbilics are taken there and ridges end there ("degenerate"). 0 disables; front ends use
   // the source's suggestion (LoadedSource::flat_curvature) unless the user sets it.
   double flat_curvature = 0;
+  // The source's sampling, for confidence.hpp: position noise of the surface and the feature
+  // scale its field was made for, both in field units (0: an exact surface, confidence 1).
+  double noise = 0;
+  double feature_scale = 0;
+  // Ridges and umbilics below this confidence (0..1) are dropped. 0 keeps everything.
+  double min_confidence = 0;
   int max_points_per_ridge = 200000;
   int threads = 0;  // 0: all cores
 };

@@ -28,18 +28,23 @@ struct Ridge {
   std::vector<Vec3> points;
   std::vector<PointClass> point_class;
   std::vector<double> k1, k2;
-  std::vector<double> residual;  // |phi| / |grad_S phi| / domain diagonal
-  std::vector<double> P;         // P1 (max ridges) or P2 (min ridges): decides the class
+  std::vector<double> residual;   // |phi| / |grad_S phi| / domain diagonal
+  std::vector<double> P;          // P1 (max ridges) or P2 (min ridges): decides the class
+  std::vector<double> phi_slope;  // |grad_S phi|: how sharply phi crosses zero (0 at umbilics)
+  std::vector<double> point_confidence;  // 0..1 (confidence.hpp)
   EndReason ends[2] = {EndReason::Limit, EndReason::Limit};
   double length = 0, strength = 0, sharpness = 0;
+  double confidence = 1;  // length-weighted mean of the points'
 };
 
 struct Umbilic {
   Vec3 position;
   double index = 0;  // +0.5, -0.5, or 0 when degenerate
   UmbilicKind kind = UmbilicKind::Degenerate;
-  int ridges = 0;  // 1 or 3 from the cubic's discriminant; 0 when degenerate
-  double k = 0;    // the common curvature k1 = k2
+  int ridges = 0;    // 1 or 3 from the cubic's discriminant; 0 when degenerate
+  double k = 0;      // the common curvature k1 = k2
+  double cubic = 0;  // |(b0, b1, b2, b3)| there: how fast k1 - k2 grows around it
+  double confidence = 1;
 };
 
 struct ExtractionStats {
@@ -53,6 +58,8 @@ struct ExtractionStats {
   long long zero_gradient_samples = 0;            // surface samples with no tangent plane
   long long umbilic_like_samples = 0;             // samples where k1 = k2 (or flat)
   long long surface_samples = 0;
+  long long ridges_below_confidence = 0;  // dropped by ExtractionOptions::min_confidence
+  long long umbilics_below_confidence = 0;
   bool non_generic = false;  // umbilic or ridge-everywhere regions dominate (spheres, tori)
   std::vector<std::string> notes;
 };

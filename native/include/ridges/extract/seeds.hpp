@@ -21,7 +21,10 @@ struct SeedOptions {
   double diagonal = 1;
   // A sample whose |grad f| is below this has no usable tangent plane (skipped and counted).
   double gradient_floor = 0;
-  double flat_curvature = 0;         // absolute: samples with |k1|, |k2| below it are skipped
+  double flat_curvature = 0;  // absolute: samples with |k1|, |k2| below it are skipped
+  // k1 - k2 below this is umbilic within the source's noise (confidence.hpp; 0: exact): such
+  // samples are counted (noise_umbilic_samples) for the genericity check, nothing more.
+  double curvature_noise = 0;
   bool curvature[2] = {true, true};  // max, min
 };
 
@@ -43,6 +46,9 @@ struct SeedSet {
   std::vector<CriticalPointSeed> critical_points;
   std::vector<Vec3> umbilics;  // refined, possibly repeated
   long long sub_cells = 0, surface_samples = 0, zero_gradient_samples = 0, umbilic_like_samples = 0;
+  long long flat_samples = 0;  // of the umbilic-like ones, those below flat_curvature
+  // Curved samples with k1 - k2 within the curvature noise (SeedOptions::curvature_noise).
+  long long noise_umbilic_samples = 0;
   long long ridge_everywhere[2] = {0, 0};  // samples where phi_i and its scale vanish together
 };
 

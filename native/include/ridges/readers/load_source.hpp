@@ -29,7 +29,11 @@ struct SourceSpec {
   std::optional<double> iso;         // unset: the source's default
   std::optional<Interior> interior;  // unset: the source's default (DESIGN.md section 1)
   std::string grid;                  // VDB grid name (default: the first scalar grid)
-  int resolution = 128;              // meshes and point clouds: voxels along the longest side
+  // The size of the smallest feature that counts, in model units (0: from the data: a few median
+  // edges of a mesh). Closed meshes only so far.
+  double scale = 0;
+  int resolution = 0;  // meshes and point clouds: voxels along the longest side (0: automatic;
+                       // 128 for point clouds and open meshes)
   int smoothing = -1;  // meshes and point clouds: Gaussian passes on the distance field
                        // (-1: the kind's default, source_defaults.hpp; 0: none)
   int degree = 5;      // B-spline degree of grid sources
@@ -41,6 +45,8 @@ struct LoadedSource {
   std::string kind;                  // polynomial, bspline-model, vdb, mesh, points, nrrd, ...
   RigidMotion world_from_field;      // results are mapped by it to the source's world
   std::vector<std::string> notices;  // things the user should know (defaults taken, repairs)
+  double feature_scale = 0;          // the scale the field was made for (0: as given)
+  double noise = 0;           // rms distance of the input from the field's surface (0: exact)
   double flat_curvature = 0;  // suggested ExtractionOptions::flat_curvature (source_defaults.hpp)
 };
 

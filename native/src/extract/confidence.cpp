@@ -1,0 +1,52 @@
+#include "ridges/extract/confidence.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace ridges {
+
+double ConfidenceModel::third_derivative_noise() const {
+  return 0.5 * noise * std::pow(2 * std::numbers::pi / feature_scale, 3);
+}
+
+double ConfidenceModel::curvature_noise() const {
+  return 0.5 * noise * std::pow(2 * std::numbers::pi / feature_scale, 2);
+}
+
+double confidence_of(double z) {
+  return 1 - std::exp(-0.5 * z * z);
+}
+
+void assess_ridges(std::vector<Ridge>& ridges, const ConfidenceModel& model) {
+  const bool exact = model.exact();
+  const double sigma = exact ? 0.0 : model.third_derivative_noise();
+  const double sigma_k = exact ? 0.0 : model.curvature_noise();
+  for (Ridge& r : ridges) {
+    const std::size_t n = r.points.size();
+    r.confidence = 1;
+    r.point_confidence.assign(n, 1.0);
+    if (exact || n == 0) continue;
+    // Umbilic points (slope 0) take their neighbour's value, as their class does.
+    for (std::size_t i = 0; i < n; ++i) {
+      std::size_t j = i;
+      if (r.phi_slope[i] == 0 && n > 1) j = i + 1 < n ? i + 1 : i - 1;
+      r.point_confidence[i] = confidence_of(r.phi_slope[j] * 0.5 * model.feature_scale / sigma) *
+                              confidence_of(std::abs(r.k1[j] - r.k2[j]) / sigma_k);
+    }
+    double sum = 0, length = 0;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      const double l = norm(r.points[i + 1] - r.points[i]);
+      sum += 0.5 * l * (r.point_confidence[i] + r.point_confidence[i + 1]);
+      length += l;
+    }
+    r.confidence = length > 0 ? sum / length : r.point_confidence[0];
+  }
+}
+
+void assess_umbilics(std::vector<Umbilic>& umbilics, const ConfidenceModel& model) {
+  const bool exact = model.exact();
+  const double sigma = exact ? 0.0 : model.third_derivative_noise();
+  for (Umbilic& u : umbilics) u.confidence = exact ? 1.0 : confidence_of(u.cubic / sigma);
+}
+
+}  // namespace ridges

@@ -1,0 +1,447 @@
+#include "ridges/fit/spline_fit.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+#include <string>
+
+#include "ridges/error.hpp"
+#include "ridges/field/dense_grid.hpp"
+
+namespace ridges {
+
+namespace {
+
+constexpr int kMaxN = kMaxDegree + 1;
+constexpr int kOrders = 4;  // value, first, second and third derivatives
+
+// Per sample: the first coefficient of its block and, per axis, the n basis functions and their
+// first three derivatives (computed once; every iteration reuses them).
+struct SampleBasis {
+  Index3 first{};
+  double b[3][kOrders][kMaxN] = {};
+};
+
+using Derivatives = double[kOrders][kOrders][kOrders];  // [a][b][c], a + b + c <= 3 used
+
+// Field derivatives d/dx^a dy^b dz^c from a coefficient block (n^3, x fastest).
+void contract(const double* c, const SampleBasis& s, int n, Derivatives& d) {
+  double t1[kOrders][kMaxN][kMaxN];
+  for (int a = 0; a < kOrders; ++a)
+    for (int k = 0; k < n; ++k)
+      for (int j = 0; j < n; ++j) {
+        const double* row = c + (k * n + j) * n;
+        double sum = 0;
+        for (int i = 0; i < n; ++i) sum += row[i] * s.b[0][a][i];
+        t1[a][k][j] = sum;
+      }
+  double t2[kOrders][kOrders][kMaxN];
+  for (int a = 0; a < kOrders; ++a)
+    for (int bb = 0; a + bb < kOrders; ++bb)
+      for (int k = 0; k < n; ++k) {
+        double sum = 0;
+        for (int j = 0; j < n; ++j) sum += t1[a][k][j] * s.b[1][bb][j];
+        t2[a][bb][k] = sum;
+      }
+  for (int a = 0; a < kOrders; ++a)
+    for (int bb = 0; a + bb < kOrders; ++bb)
+      for (int cc = 0; a + bb + cc < kOrders; ++cc) {
+        double sum = 0;
+        for (int k = 0; k < n; ++k) sum += t2[a][bb][k] * s.b[2][cc][k];
+        d[a][bb][cc] = sum;
+      }
+}
+
+// The transpose of contract: adds sum_abc g[a][b][c] * (basis product) to the block `out`.
+void expand(const Derivatives& g, const SampleBasis& s, int n, double* out) {
+  double u2[kOrders][kOrders][kMaxN];
+  for (int a = 0; a < kOrders; ++a)
+    for (int bb = 0; a + bb < kOrders; ++bb)
+      for (int k = 0; k < n; ++k) {
+        double sum = 0;
+        for (int cc = 0; a + bb + cc < kOrders; ++cc) sum += g[a][bb][cc] * s.b[2][cc][k];
+        u2[a][bb][k] = sum;
+      }
+  double u1[kOrders][kMaxN][kMaxN];
+  for (int a = 0; a < kOrders; ++a)
+    for (int k = 0; k < n; ++k)
+      for (int j = 0; j < n; ++j) {
+        double sum = 0;
+        for (int bb = 0; a + bb < kOrders; ++bb) sum += u2[a][bb][k] * s.b[1][bb][j];
+        u1[a][k][j] = sum;
+      }
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j) {
+      double* row = out + (k * n + j) * n;
+      for (int i = 0; i < n; ++i) {
+        double sum = 0;
+        for (int a = 0; a < kOrders; ++a) sum += u1[a][k][j] * s.b[0][a][i];
+        row[i] += sum;
+      }
+    }
+}
+
+// 3! / (a! b! c!): how often d^3 f / dx^a dy^b dz^c appears in the full third-derivative
+// tensor, so that the penalty is its squared Frobenius norm (rotation invariant). (Only the
+// tensor's tangential part, the surface's b0..b3 for a distance-like field, was tried too: it
+// left the field's normal behaviour free and gave twice the spurious ridges on the rotated
+// meshed ellipsoid.)
+double multiplicity(int a, int b, int c) {
+  static const double factorial[] = {1, 1, 2, 6};
+  return 6.0 / (factorial[a] * factorial[b] * factorial[c]);
+}
+
+class FitProblem {
+ public:
+  // `control` is checked in every block of samples: at fine resolutions one pass over them
+  // takes long enough for a user to notice (Esc in Blender).
+  FitProblem(const FitGrid& grid, const std::vector<FitSample>& samples, const SplineFitOptions& o,
+             const RunControl& control)
+      : grid_(grid), samples_(samples), control_(control), n_(grid.degree + 1) {
+    const double h = grid.spacing;
+    // In units of the feature scale, not of the knot spacing: the balance of the terms is then
+    // the same on every level of the solver (with spacing^2, finer levels shrank the field).
+    w_unit_ = o.unit_gradient * o.feature_scale * o.feature_scale;
+    w_third_ = o.smoothness * std::pow(o.feature_scale / (2 * std::numbers::pi), 6);
+    anchor_ = o.anchor * h * h;
+    slot_.assign(grid.values.size(), -1);
+    for (std::size_t i = 0; i < grid.values.size(); ++i)
+      if (grid.free[i]) {
+        slot_[i] = static_cast<std::int64_t>(free_.size());
+        free_.push_back(i);
+      }
+    const Box box =
+        grid_field_domain(DenseGrid{grid.size, {h, h, h}, grid.origin, {}}, grid.degree);
+    for (int a = 0; a < 3; ++a)
+      knots_.push_back(KnotVector::uniform(grid.degree, grid.size[a], box.lo[a], box.hi[a]));
+    basis_.resize(samples.size());
+    tbb::parallel_for(std::size_t(0), samples.size(), [&](std::size_t i) {
+      SampleBasis& s = basis_[i];
+      double tmp[(KnotVector::kMaxDerivative + 1) * kMaxN];
+      for (int a = 0; a < 3; ++a) {
+        const KnotVector& kv = knots_[a];
+        const int cell = kv.find_cell(samples[i].position[a]);
+        kv.basis_derivatives(cell, samples[i].position[a], kOrders - 1, tmp);
+        s.first[a] = kv.cell_span(cell) - grid.degree;
+        for (int k = 0; k < kOrders; ++k)
+          for (int j = 0; j < n_; ++j) s.b[a][k][j] = tmp[k * n_ + j];
+      }
+    });
+  }
+
+  std::size_t unknowns() const { return free_.size(); }
+
+  // y = N x (the normal equations' matrix on the free coefficients).
+  void apply(const std::vector<double>& x, std::vector<double>& y) const {
+    accumulate(
+        [&](std::size_t index) {
+          const std::int64_t s = slot_[index];
+          return s < 0 ? 0.0 : x[s];
+        },
+        false, y);
+    for (std::size_t i = 0; i < y.size(); ++i) y[i] += anchor_ * x[i];
+  }
+
+  // -(gradient of the energy) at the start values: the right-hand side for the change.
+  void right_hand_side(std::vector<double>& y) const {
+    accumulate([&](std::size_t index) { return grid_.values[index]; }, true, y);
+    for (double& v : y) v = -v;
+  }
+
+  // Jacobi preconditioner: the diagonal of N.
+  std::vector<double> diagonal() const {
+    tbb::enumerable_thread_specific<std::vector<double>> parts(
+        [&] { return std::vector<double>(free_.size(), 0.0); });
+    tbb::parallel_for(std::size_t(0), samples_.size(), [&](std::size_t i) {
+      const SampleBasis& s = basis_[i];
+      const double w = samples_[i].weight;
+      std::vector<double>& out = parts.local();
+      for (int k = 0; k < n_; ++k)
+        for (int j = 0; j < n_; ++j)
+          for (int q = 0; q < n_; ++q) {
+            const std::int64_t slot = slot_[index(s.first, q, j, k)];
+            if (slot < 0) continue;
+            double sum = 0;
+            for (int a = 0; a < kOrders; ++a)
+              for (int b = 0; a + b < kOrders; ++b)
+                for (int c = 0; a + b + c < kOrders; ++c) {
+                  const int order = a + b + c;
+                  const double weight = order == 0   ? 1.0
+                                        : order == 1 ? w_unit_
+                                        : order == 3 ? w_third_ * multiplicity(a, b, c)
+                                                     : 0.0;
+                  const double v = s.b[0][a][q] * s.b[1][b][j] * s.b[2][c][k];
+                  sum += weight * v * v;
+                }
+            out[slot] += w * sum;
+          }
+    });
+    std::vector<double> d(free_.size(), anchor_);
+    for (const auto& part : parts)
+      for (std::size_t i = 0; i < d.size(); ++i) d[i] += part[i];
+    return d;
+  }
+
+  // |f| / |grad f| at each sample for the field of `values`.
+  void offsets(const std::vector<double>& values, double lost_distance,
+               SplineFitReport& report) const {
+    std::vector<double> off(samples_.size());
+    tbb::parallel_for(std::size_t(0), samples_.size(), [&](std::size_t i) {
+      double c[kMaxN * kMaxN * kMaxN];
+      gather(
+          basis_[i].first, [&](std::size_t index) { return values[index]; }, c);
+      Derivatives d;
+      contract(c, basis_[i], n_, d);
+      const double g =
+          std::sqrt(d[1][0][0] * d[1][0][0] + d[0][1][0] * d[0][1][0] + d[0][0][1] * d[0][0][1]);
+      off[i] = std::abs(d[0][0][0]) / std::max(g, 1e-300);
+    });
+    double sum = 0, weight = 0, lost = 0;
+    report.max_offset = 0;
+    for (std::size_t i = 0; i < off.size(); ++i) {
+      sum += samples_[i].weight * off[i] * off[i];
+      weight += samples_[i].weight;
+      report.max_offset = std::max(report.max_offset, off[i]);
+      if (!(off[i] <= lost_distance)) lost += samples_[i].weight;
+    }
+    report.rms_offset = weight > 0 ? std::sqrt(sum / weight) : 0.0;
+    report.lost_share = weight > 0 ? lost / weight : 0.0;
+  }
+
+  const std::vector<std::size_t>& free_indices() const { return free_; }
+
+ private:
+  std::size_t index(const Index3& first, int i, int j, int k) const {
+    return static_cast<std::size_t>(first[0] + i) +
+           static_cast<std::size_t>(grid_.size[0]) *
+               (static_cast<std::size_t>(first[1] + j) +
+                static_cast<std::size_t>(grid_.size[1]) * static_cast<std::size_t>(first[2] + k));
+  }
+
+  template <typename Value>
+  void gather(const Index3& first, const Value& value, double* c) const {
+    for (int k = 0; k < n_; ++k)
+      for (int j = 0; j < n_; ++j)
+        for (int i = 0; i < n_; ++i) *c++ = value(index(first, i, j, k));
+  }
+
+  // y = sum over samples of A_s^T W_s (A_s c - targets), c given by `value`.
+  template <typename Value>
+  void accumulate(const Value& value, bool targets, std::vector<double>& y) const {
+    tbb::enumerable_thread_specific<std::vector<double>> parts(
+        [&] { return std::vector<double>(free_.size(), 0.0); });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples_.size(), 256), [&](const auto& r) {
+      control_.check();
+      std::vector<double>& out = parts.local();
+      double c[kMaxN * kMaxN * kMaxN], back[kMaxN * kMaxN * kMaxN];
+      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+        const SampleBasis& s = basis_[i];
+        const FitSample& sample = samples_[i];
+        gather(s.first, value, c);
+        Derivatives d, g = {};
+        contract(c, s, n_, d);
+        const double w = sample.weight;
+        g[0][0][0] = w * d[0][0][0];
+        const Vec3 grad{d[1][0][0], d[0][1][0], d[0][0][1]};
+        const double along = dot(grad, sample.normal);
+        const Vec3 dg = (w * w_unit_ * (along - (targets ? 1.0 : 0.0))) * sample.normal;
+        g[1][0][0] = dg.x;
+        g[0][1][0] = dg.y;
+        g[0][0][1] = dg.z;
+        for (int a = 0; a <= 3; ++a)
+          for (int b = 0; a + b <= 3; ++b) {
+            const int cc = 3 - a - b;
+            g[a][b][cc] = w * w_third_ * multiplicity(a, b, cc) * d[a][b][cc];
+          }
+        std::fill(back, back + n_ * n_ * n_, 0.0);
+        expand(g, s, n_, back);
+        const double* v = back;
+        for (int k = 0; k < n_; ++k)
+          for (int j = 0; j < n_; ++j)
+            for (int q = 0; q < n_; ++q, ++v) {
+              const std::int64_t slot = slot_[index(s.first, q, j, k)];
+              if (slot >= 0) out[slot] += *v;
+            }
+      }
+    });
+    y.assign(free_.size(), 0.0);
+    for (const auto& part : parts)
+      for (std::size_t i = 0; i < y.size(); ++i) y[i] += part[i];
+  }
+
+  const FitGrid& grid_;
+  const std::vector<FitSample>& samples_;
+  const RunControl& control_;
+  int n_;
+  double w_unit_ = 0, w_third_ = 0, anchor_ = 0;
+  std::vector<std::int64_t> slot_;
+  std::vector<std::size_t> free_;
+  std::vector<KnotVector> knots_;
+  std::vector<SampleBasis> basis_;
+};
+
+double dot_product(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
+  return s;
+}
+
+// Finer levels start from the next coarser one's solution (nested iteration): Jacobi conjugate
+// gradients converge slowly on the penalty's long-range coupling (not within 80 iterations at
+// 13 knots per feature; within 80 at 3).
+constexpr double kDirectRatio = 4.5;
+
+std::size_t at(const Index3& n, int i, int j, int k) {
+  return static_cast<std::size_t>(i) +
+         static_cast<std::size_t>(n[0]) *
+             (static_cast<std::size_t>(j) +
+              static_cast<std::size_t>(n[1]) * static_cast<std::size_t>(k));
+}
+
+bool samples_inside(const FitGrid& grid, const std::vector<FitSample>& samples);
+
+SplineFitReport solve_level(FitGrid& grid, const std::vector<FitSample>& samples,
+                            const SplineFitOptions& options, const RunControl& control);
+
+}  // namespace
+
+FitGrid coarser_grid(const FitGrid& g) {
+  FitGrid c;
+  c.degree = g.degree;
+  c.spacing = 2 * g.spacing;
+  c.origin = g.origin;
+  for (int a = 0; a < 3; ++a) c.size[a] = (g.size[a] + 1) / 2;
+  c.values.resize(static_cast<std::size_t>(c.size[0]) * c.size[1] * c.size[2]);
+  c.free.assign(c.values.size(), 1);
+  for (int k = 0; k < c.size[2]; ++k)
+    for (int j = 0; j < c.size[1]; ++j)
+      for (int i = 0; i < c.size[0]; ++i)
+        c.values[at(c.size, i, j, k)] = g.values[at(g.size, 2 * i, 2 * j, 2 * k)];
+  return c;
+}
+
+void refine_grid(const FitGrid& coarse, FitGrid& fine) {
+  const int p = fine.degree, half = (p + 1) / 2;
+  double mask[kMaxDegree + 2];
+  for (int k = 0; k <= p + 1; ++k) {
+    double b = 1;
+    for (int i = 1; i <= k; ++i) b = b * (p + 2 - i) / i;
+    mask[k] = b / std::ldexp(1.0, p);
+  }
+  Index3 n = coarse.size;
+  std::vector<double> from = coarse.values, to;
+  for (int axis = 0; axis < 3; ++axis) {
+    Index3 m = n;
+    m[axis] = fine.size[axis];
+    to.assign(static_cast<std::size_t>(m[0]) * m[1] * m[2], 0.0);
+    for (int k = 0; k < m[2]; ++k)
+      for (int j = 0; j < m[1]; ++j)
+        for (int i = 0; i < m[0]; ++i) {
+          const int f = axis == 0 ? i : (axis == 1 ? j : k);
+          double sum = 0, weight = 0;
+          for (int c = (f - half) / 2 - 1; 2 * c <= f + half; ++c) {
+            if (c < 0 || c >= n[axis] || std::abs(f - 2 * c) > half) continue;
+            int src[3] = {i, j, k};
+            src[axis] = c;
+            const double w = mask[f - 2 * c + half];
+            sum += w * from[at(n, src[0], src[1], src[2])];
+            weight += w;
+          }
+          to[at(m, i, j, k)] = weight > 0 ? sum / weight : 0.0;
+        }
+    from.swap(to);
+    n = m;
+  }
+  for (std::size_t i = 0; i < fine.values.size(); ++i)
+    if (fine.free[i]) fine.values[i] = from[i];
+}
+
+namespace {
+
+bool samples_inside(const FitGrid& grid, const std::vector<FitSample>& samples) {
+  const int margin = grid.degree / 2 + 1;
+  for (const FitSample& s : samples)
+    for (int a = 0; a < 3; ++a) {
+      const double u = (s.position[a] - grid.origin[a]) / grid.spacing;
+      if (!(u >= margin && u <= grid.size[a] - 1 - margin)) return false;
+    }
+  return true;
+}
+
+}  // namespace
+
+SplineFitReport fit_spline(FitGrid& grid, const std::vector<FitSample>& samples,
+                           const SplineFitOptions& options, const RunControl& control) {
+  const std::size_t count = static_cast<std::size_t>(grid.size[0]) * grid.size[1] * grid.size[2];
+  if (grid.values.size() != count || grid.free.size() != count)
+    throw Error("spline fit: the grid's arrays do not match its size");
+  if (grid.degree < kMinFieldDegree || grid.degree > kMaxDegree)
+    throw Error("spline fit: degree " + std::to_string(grid.degree) + " is out of range");
+  if (!(options.feature_scale > 0) || !(grid.spacing > 0) || !(options.anchor > 0))
+    throw Error("spline fit: the feature scale, the spacing and the anchor must be positive");
+  if (!samples_inside(grid, samples)) throw Error("spline fit: a sample lies outside the fit grid");
+  control.report("fitting the field", 0);
+  return solve_level(grid, samples, options, control);
+}
+
+namespace {
+
+SplineFitReport solve_level(FitGrid& grid, const std::vector<FitSample>& samples,
+                            const SplineFitOptions& options, const RunControl& control) {
+  int iterations = options.max_iterations;
+  if (grid.degree % 2 == 1 && options.feature_scale > kDirectRatio * grid.spacing) {
+    FitGrid coarse = coarser_grid(grid);
+    if (samples_inside(coarse, samples)) {
+      solve_level(coarse, samples, options, control);
+      refine_grid(coarse, grid);
+    }
+  }
+  const FitProblem problem(grid, samples, options, control);
+  SplineFitReport report;
+  const std::size_t n = problem.unknowns();
+  if (n == 0 || samples.empty()) return report;
+
+  // Preconditioned conjugate gradients on the change of the free coefficients, from zero.
+  std::vector<double> x(n, 0.0), r, z(n), p, q;
+  problem.right_hand_side(r);
+  const std::vector<double> diagonal = problem.diagonal();
+  const double rhs_norm = std::sqrt(dot_product(r, r));
+  for (std::size_t i = 0; i < n; ++i) z[i] = r[i] / diagonal[i];
+  p = z;
+  double rz = dot_product(r, z);
+  double residual = rhs_norm;
+  for (int it = 0; it < iterations && rhs_norm > 0; ++it) {
+    control.check();
+    if (residual <= options.tolerance * rhs_norm) break;
+    problem.apply(p, q);
+    const double alpha = rz / dot_product(p, q);
+    for (std::size_t i = 0; i < n; ++i) {
+      x[i] += alpha * p[i];
+      r[i] -= alpha * q[i];
+    }
+    residual = std::sqrt(dot_product(r, r));
+    for (std::size_t i = 0; i < n; ++i) z[i] = r[i] / diagonal[i];
+    const double rz_next = dot_product(r, z);
+    const double beta = rz_next / rz;
+    rz = rz_next;
+    for (std::size_t i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
+    report.iterations = it + 1;
+    control.report("fitting the field", static_cast<double>(report.iterations) / iterations);
+  }
+  report.relative_residual = rhs_norm > 0 ? residual / rhs_norm : 0.0;
+  const std::vector<std::size_t>& free = problem.free_indices();
+  for (std::size_t i = 0; i < n; ++i) grid.values[free[i]] += x[i];
+  problem.offsets(grid.values, options.lost_fraction * options.feature_scale, report);
+  return report;
+}
+
+}  // namespace
+
+}  // namespace ridges

@@ -1,0 +1,118 @@
+#include "ridges/fit/surface_samples.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "ridges/error.hpp"
+
+namespace ridges {
+
+namespace {
+constexpr double kMaxSamples = 4e7;  // about 2.6 GB of samples and their basis functions
+
+// Phong tessellation (Boubekeur & Alexa 2008): the flat point blended with its projections on
+// the corners' tangent planes. A finely meshed sphere's triangles bulge onto the sphere (their
+// flat interiors would be sampling noise of e^2 k / 8); faces of a crease keep their normal and
+// stay flat.
+Vec3 phong(Vec3 flat, const std::array<double, 3>& b, const std::array<Vec3, 3>& v,
+           const Vec3 (&n)[3]) {
+  constexpr double kShape = 0.75;
+  Vec3 projected;
+  for (int k = 0; k < 3; ++k) projected = projected + b[k] * (flat - dot(flat - v[k], n[k]) * n[k]);
+  return (1 - kShape) * flat + kShape * projected;
+}
+
+double corner_angle(Vec3 a, Vec3 b, Vec3 c) {  // at a
+  const Vec3 u = b - a, v = c - a;
+  return std::atan2(norm(cross(u, v)), dot(u, v));
+}
+}  // namespace
+
+std::vector<FitSample> sample_mesh(const std::vector<Vec3>& vertices,
+                                   const std::vector<std::array<std::int32_t, 3>>& triangles,
+                                   const MeshSamplingOptions& options) {
+  const std::size_t nv = vertices.size(), nf = triangles.size();
+  std::vector<Vec3> face_normal(nf);
+  std::vector<double> area(nf);
+  std::vector<int> lattice(nf, 0);
+  double total = 0;
+  for (std::size_t f = 0; f < nf; ++f) {
+    const auto& t = triangles[f];
+    const Vec3 a = vertices[t[0]], b = vertices[t[1]], c = vertices[t[2]];
+    const Vec3 n = cross(b - a, c - a);
+    area[f] = 0.5 * norm(n);
+    if (!(area[f] > 0)) continue;
+    face_normal[f] = normalized(n);
+    const double longest = std::max({norm(b - a), norm(c - b), norm(a - c)});
+    lattice[f] = std::max(1, static_cast<int>(std::ceil(longest / options.spacing)));
+    total += 0.5 * (lattice[f] + 1.0) * (lattice[f] + 2.0);
+  }
+  if (total > kMaxSamples)
+    throw Error("the mesh would need " + std::to_string(static_cast<long long>(total)) +
+                " surface samples at spacing " + std::to_string(options.spacing) +
+                ": use a larger --scale");
+
+  // Faces around each vertex (compressed rows).
+  std::vector<std::size_t> start(nv + 1, 0), around;
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k) ++start[t[k] + 1];
+  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+  around.resize(start[nv]);
+  {
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) around[fill[triangles[f][k]]++] = f;
+  }
+  // Corner normal: angle-weighted normals of the faces at the vertex within the crease angle.
+  const double crease = std::cos(options.crease_degrees * std::numbers::pi / 180);
+  auto corner_normal = [&](std::size_t f, int k) {
+    const std::int32_t v = triangles[f][k];
+    Vec3 sum;
+    for (std::size_t i = start[v]; i < start[v + 1]; ++i) {
+      const std::size_t g = around[i];
+      if (!(area[g] > 0) || dot(face_normal[g], face_normal[f]) < crease) continue;
+      const auto& t = triangles[g];
+      const int at = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+      const double angle =
+          corner_angle(vertices[t[at]], vertices[t[(at + 1) % 3]], vertices[t[(at + 2) % 3]]);
+      sum = sum + angle * face_normal[g];
+    }
+    return norm(sum) > 0 ? normalized(sum) : face_normal[f];
+  };
+
+  // Lattice points inside a triangle or on its edges are its own; vertices are shared, so they
+  // are gathered once with the weight of all their triangles' shares (a fine mesh, whose
+  // triangles are smaller than the spacing, is sampled at its vertices only).
+  std::vector<FitSample> samples;
+  samples.reserve(static_cast<std::size_t>(total / 3) + nv);
+  std::vector<double> vertex_weight(nv, 0.0);
+  std::vector<Vec3> vertex_normal(nv);
+  for (std::size_t f = 0; f < nf; ++f) {
+    if (!lattice[f]) continue;
+    const auto& t = triangles[f];
+    const Vec3 corner[3] = {corner_normal(f, 0), corner_normal(f, 1), corner_normal(f, 2)};
+    const int m = lattice[f];
+    const double weight = area[f] / (0.5 * (m + 1.0) * (m + 2.0));
+    for (int k = 0; k < 3; ++k) {
+      vertex_weight[t[k]] += weight;
+      vertex_normal[t[k]] = vertex_normal[t[k]] + weight * corner[k];
+    }
+    for (int i = 0; i <= m; ++i)
+      for (int j = 0; i + j <= m; ++j) {
+        if ((i == 0 && j == 0) || i == m || j == m) continue;  // a vertex
+        const double u = static_cast<double>(i) / m, v = static_cast<double>(j) / m, w = 1 - u - v;
+        const Vec3 flat = w * vertices[t[0]] + u * vertices[t[1]] + v * vertices[t[2]];
+        const Vec3 p =
+            phong(flat, {w, u, v}, {vertices[t[0]], vertices[t[1]], vertices[t[2]]}, corner);
+        const Vec3 n = w * corner[0] + u * corner[1] + v * corner[2];
+        samples.push_back({p, norm(n) > 0 ? normalized(n) : face_normal[f], weight});
+      }
+  }
+  for (std::size_t v = 0; v < nv; ++v)
+    if (vertex_weight[v] > 0 && norm(vertex_normal[v]) > 0)
+      samples.push_back({vertices[v], normalized(vertex_normal[v]), vertex_weight[v]});
+  return samples;
+}
+
+}  // namespace ridges

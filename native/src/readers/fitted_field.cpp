@@ -1,0 +1,71 @@
+#include "fitted_field.hpp"
+
+#include <openvdb/tools/Interpolation.h>
+#include <tbb/parallel_for.h>
+
+#include "memory_guard.hpp"
+#include "ridges/error.hpp"
+#include "ridges/field/dense_grid.hpp"
+#include "ridges/fit/band_coefficients.hpp"
+
+namespace ridges {
+
+FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSample> samples,
+                          double feature_scale, int degree, const RunControl& control) {
+  const double h = level_set.voxelSize()[0];
+  const openvdb::CoordBBox active = level_set.evalActiveVoxelBoundingBox();
+  if (active.empty()) throw Error("the distance field is empty");
+  // The same padding and layout as a VDB source, so the knots are those of vdb_grid_source.
+  const int pad = degree + 2;
+  const openvdb::Coord offset = active.min() - openvdb::Coord(pad);
+  const openvdb::Coord dim = active.dim() + openvdb::Coord(2 * pad);
+  FitGrid grid;
+  grid.size = {dim.x(), dim.y(), dim.z()};
+  grid.spacing = h;
+  grid.origin = {h * offset.x(), h * offset.y(), h * offset.z()};
+  grid.degree = degree;
+  const double count = static_cast<double>(dim.x()) * dim.y() * dim.z();
+  check_memory(count * 25.0 + samples.size() * 900.0, "mesh: fitting the field",
+               "use a larger --scale or a lower --resolution");
+  grid.values.resize(static_cast<std::size_t>(count));
+  grid.free.resize(grid.values.size());
+  tbb::parallel_for(0, dim.z(), [&](int k) {
+    control.check();
+    openvdb::FloatGrid::ConstAccessor acc = level_set.getConstAccessor();
+    for (int j = 0; j < dim.y(); ++j)
+      for (int i = 0; i < dim.x(); ++i) {
+        const openvdb::Coord c = offset + openvdb::Coord(i, j, k);
+        const std::size_t at =
+            i + static_cast<std::size_t>(dim.x()) * (j + static_cast<std::size_t>(dim.y()) * k);
+        float v = 0;
+        grid.free[at] = acc.probeValue(c, v) ? 1 : 0;
+        grid.values[at] = v;
+      }
+  });
+  control.check();
+
+  // Normals up the distance gradient: the winding of a mesh may be inverted or mixed.
+  tbb::parallel_for(std::size_t(0), samples.size(), [&](std::size_t i) {
+    openvdb::FloatGrid::ConstAccessor acc = level_set.getConstAccessor();
+    openvdb::tools::GridSampler<openvdb::FloatGrid::ConstAccessor, openvdb::tools::BoxSampler>
+        sampler(acc, level_set.transform());
+    FitSample& s = samples[i];
+    const Vec3 a = s.position + 0.5 * h * s.normal, b = s.position - 0.5 * h * s.normal;
+    const double up = sampler.wsSample(openvdb::Vec3d(a.x, a.y, a.z)) -
+                      sampler.wsSample(openvdb::Vec3d(b.x, b.y, b.z));
+    if (up < 0) s.normal = -s.normal;
+  });
+
+  SplineFitOptions options;
+  options.feature_scale = feature_scale;
+  FittedField out;
+  out.samples = samples.size();
+  out.report = fit_spline(grid, samples, options, control);
+  auto coefficients =
+      std::make_shared<BandCoefficients>(grid.size, std::move(grid.values), grid.free);
+  out.field = std::make_shared<BSplineField>(
+      make_uniform_field(coefficients, {h, h, h}, grid.origin, degree));
+  return out;
+}
+
+}  // namespace ridges

@@ -1,0 +1,28 @@
+// A distance field's narrow band refitted to oriented surface samples (fit/spline_fit.hpp): the
+// field for meshes, whose isosurface stays on the input and carries no facets.
+#pragma once
+
+#include <openvdb/openvdb.h>
+
+#include <string>
+#include <vector>
+
+#include "ridges/fit/spline_fit.hpp"
+#include "ridges/readers/load_source.hpp"
+#include "ridges/run_control.hpp"
+
+namespace ridges {
+
+struct FittedField {
+  std::shared_ptr<BSplineField> field;  // in world coordinates (no transform)
+  SplineFitReport report;
+  std::size_t samples = 0;
+};
+
+// `level_set`: signed distances (interior below 0) on a linear transform of uniform voxels whose
+// narrow band covers every sample by more than the degree. The samples' normals are turned to
+// point up the level set's gradient. ridges::Cancelled through `control`.
+FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSample> samples,
+                          double feature_scale, int degree, const RunControl& control);
+
+}  // namespace ridges

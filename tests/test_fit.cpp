@@ -1,0 +1,205 @@
+// The least-squares field of meshes (fit/) and the confidence stage, against closed forms: the
+// solver's refinement, meshed ellipsoids, spheres and a cube as a user would bring them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "ridges/extract/confidence.hpp"
+#include "ridges/extract/extract_ridges.hpp"
+#include "ridges/field/dense_grid.hpp"
+#include "ridges/fit/mesh_measures.hpp"
+#include "ridges/fit/spline_fit.hpp"
+#include "ridges/readers/mesh_source.hpp"
+#include "support/ellipsoid_ridges.hpp"
+#include "support/meshed_surfaces.hpp"
+
+namespace ridges {
+namespace {
+
+FitGrid zero_grid(Index3 size, double h, int degree) {
+  FitGrid g;
+  g.size = size;
+  g.spacing = h;
+  g.degree = degree;
+  g.origin = {-0.5 * h * (size[0] - 1), -0.5 * h * (size[1] - 1), -0.5 * h * (size[2] - 1)};
+  g.values.assign(static_cast<std::size_t>(size[0]) * size[1] * size[2], 0.0);
+  g.free.assign(g.values.size(), 1);
+  return g;
+}
+
+BSplineField field_of(const FitGrid& g) {
+  return make_uniform_field(std::make_shared<DenseCoefficients>(g.size, g.values),
+                            {g.spacing, g.spacing, g.spacing}, g.origin, g.degree);
+}
+
+TEST(SplineFit, RefinementReproducesTheCoarseField) {
+  for (int degree : {3, 5, 7}) {
+    std::mt19937_64 rng(degree);
+    std::uniform_real_distribution<double> u(-1, 1), w(-0.45, 0.45);
+    FitGrid fine = zero_grid({61, 57, 53}, 0.1, degree);
+    FitGrid coarse = coarser_grid(fine);
+    EXPECT_EQ(coarse.size[0], 31);
+    EXPECT_DOUBLE_EQ(coarse.spacing, 0.2);
+    for (double& v : coarse.values) v = u(rng);  // any coarse field
+    refine_grid(coarse, fine);
+    const BSplineField a = field_of(coarse), b = field_of(fine);
+    // Away from the clamped ends (degree + 1 coarse knots in from each side).
+    for (int i = 0; i < 200; ++i) {
+      const double inset = 0.2 * (degree + 1);
+      Vec3 p;
+      for (int ax = 0; ax < 3; ++ax) {
+        const double lo = a.domain().lo[ax] + inset, hi = a.domain().hi[ax] - inset;
+        p[ax] = 0.5 * (lo + hi) + w(rng) * (hi - lo);
+      }
+      const FieldJet ja = a.evaluate(p, 2), jb = b.evaluate(p, 2);
+      EXPECT_NEAR(ja.value(), jb.value(), 1e-12) << "degree " << degree;
+      EXPECT_NEAR(ja(1, 1, 0), jb(1, 1, 0), 1e-9) << "degree " << degree;
+    }
+  }
+}
+
+TEST(MeshMeasures, NoiseSeesJitterNotCurvatureOrSampling) {
+  // A finely meshed sphere of radius 1: smooth, whatever its triangles; jitter of 1e-3 along the
+  // normals is measured as such.
+  const TriangleMesh clean = test::meshed_ellipsoid(1, 1, 1, 60);
+  std::vector<Vec3> v;
+  for (std::size_t i = 0; i < clean.xyz.size(); i += 3)
+    v.push_back({clean.xyz[i], clean.xyz[i + 1], clean.xyz[i + 2]});
+  std::vector<std::array<std::int32_t, 3>> t;
+  for (std::size_t i = 0; i < clean.faces.size(); i += 3)
+    t.push_back({clean.faces[i], clean.faces[i + 1], clean.faces[i + 2]});
+  std::vector<Vec3> projected = v, jittered = v;
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> n(0, 1e-3);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    projected[i] = normalized(v[i]);
+    jittered[i] = (1 + n(rng)) * projected[i];
+  }
+  const MeshMeasures exact = measure_mesh(projected, t), noisy = measure_mesh(jittered, t);
+  EXPECT_NEAR(exact.typical_curvature(), 1.0, 0.02);
+  EXPECT_LT(exact.noise, 2e-4) << "vertices on the sphere";
+  EXPECT_NEAR(noisy.noise, 1e-3, 4e-4) << "white jitter of 1e-3";
+}
+
+TEST(Confidence, ExactSurfacesAreCertainAndNoiseLowersIt) {
+  Ridge r;
+  r.points = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  r.k1 = {2, 2, 2};
+  r.k2 = {0, 0, 0};
+  r.phi_slope = {1, 1, 1};
+  std::vector<Ridge> ridges = {r};
+  assess_ridges(ridges, {});
+  EXPECT_EQ(ridges[0].confidence, 1.0);
+  double last = 1;
+  for (double noise : {1e-5, 1e-4, 1e-3, 1e-2}) {
+    ridges = {r};
+    const ConfidenceModel model{noise, 0.5};
+    assess_ridges(ridges, model);
+    // z = slope * L / 2 / (noise (2 pi / L)^3 / 2); the separation is far above its noise.
+    const double z = 0.25 / model.third_derivative_noise();
+    EXPECT_NEAR(ridges[0].confidence, confidence_of(z), 1e-3) << noise;
+    EXPECT_LT(ridges[0].confidence, last + 1e-12);
+    last = ridges[0].confidence;
+  }
+  EXPECT_LT(last, 0.1);
+  EXPECT_NEAR(confidence_of(1), 0.3935, 1e-4);
+}
+
+ExtractionResult extract_mesh(const TriangleMesh& mesh, LoadedSource* out = nullptr,
+                              double min_confidence = 0.5 /* the CLI's default */) {
+  const LoadedSource src = mesh_to_surface(mesh, SourceSpec{});
+  ExtractionOptions o;
+  o.flat_curvature = src.flat_curvature;
+  o.noise = src.noise;
+  o.feature_scale = src.feature_scale;
+  o.min_confidence = min_confidence;
+  ExtractionResult r = extract_ridges(src.surface, o);
+  if (out) *out = src;
+  return r;
+}
+
+// Issue 11's meshed ellipsoid: x^2/9 + y^2/4 + z^2 = 1 meshed from 100 samples along its longest
+// side, vertices where the sampled function crosses (not on the surface).
+TEST(MeshFit, MeshedEllipsoidGivesItsRidgesAndUmbilics) {
+  const test::EllipsoidRidges truth(3, 2, 1);
+  const double d = truth.diagonal();
+  for (int samples : {100, 50}) {
+    LoadedSource src;
+    const ExtractionResult all = extract_mesh(test::meshed_ellipsoid(3, 2, 1, samples), &src, 0.0);
+    ExtractionResult shown = all;  // what the default min_confidence keeps
+    std::erase_if(shown.ridges, [](const Ridge& x) { return x.confidence < 0.5; });
+    std::erase_if(shown.umbilics, [](const Umbilic& x) { return x.confidence < 0.5; });
+    const test::EllipsoidMatch m = truth.match(shown, 0.005 * d, 0.01 * d);
+    SCOPED_TRACE(std::to_string(samples) + " samples, feature scale " +
+                 std::to_string(src.feature_scale));
+    EXPECT_LE(m.ridges, 10u);
+    EXPECT_GE(m.length_on[0], 0.95) << "max ridges";
+    EXPECT_GE(m.covered[0], 0.95) << "max ridges";
+    EXPECT_GE(m.length_on[1], 0.95) << "min ridges";
+    EXPECT_EQ(m.umbilics_near, 4u);
+    EXPECT_EQ(m.umbilics_spurious, 0u);
+    // The min ridge x = 0 is weak (k2 barely changes across it): the field has it, but at
+    // confidence about 0.3 the default hides it. Everything kept, it is there, less exactly.
+    const test::EllipsoidMatch a = truth.match(all, 0.005 * d, 0.01 * d);
+    EXPECT_GE(a.covered[1], 0.95) << "min ridges, all kept";
+    EXPECT_GE(a.length_on[1], 0.8) << "min ridges, all kept";
+  }
+}
+
+// The same rotated: no symmetry plane of the mesh lines up with the knots any more.
+TEST(MeshFit, RotatedMeshedEllipsoidKeepsItsMaxRidgesAndUmbilics) {
+  std::mt19937_64 rng(7);
+  const test::Rotation R = test::random_rotation(rng);
+  const Vec3 t{0.3, -0.2, 0.7};
+  ExtractionResult r = extract_mesh(test::meshed_ellipsoid(3, 2, 1, 100, R, t));
+  const test::EllipsoidRidges truth(3, 2, 1);
+  truth.move_back(r, R, t);
+  const test::EllipsoidMatch m = truth.match(r);
+  EXPECT_LE(m.ridges, 15u);
+  EXPECT_GE(m.length_on[0], 0.85);
+  EXPECT_GE(m.covered[0], 0.85);
+  EXPECT_EQ(m.umbilics_near, 4u);
+  EXPECT_EQ(m.umbilics_spurious, 0u);
+}
+
+TEST(MeshFit, MeshedSphereHasNoRidgesAndSaysSo) {
+  const ExtractionResult r = extract_mesh(test::meshed_ellipsoid(1, 1, 1, 40));
+  EXPECT_TRUE(r.ridges.empty()) << r.ridges.size();
+  EXPECT_TRUE(r.umbilics.empty()) << r.umbilics.size();
+  ASSERT_FALSE(r.stats.notes.empty());
+  EXPECT_NE(r.stats.notes.front().find("sphere"), std::string::npos) << r.stats.notes.front();
+}
+
+// Blender's default cube: 8 vertices, 12 triangles. Its field rounds the edges at the feature
+// scale: each edge becomes a crest.
+TEST(MeshFit, CubeGivesTwelveEdgeCrests) {
+  TriangleMesh cube;
+  for (int i = 0; i < 8; ++i)
+    cube.xyz.insert(cube.xyz.end(), {i & 1 ? 1.f : -1.f, i & 2 ? 1.f : -1.f, i & 4 ? 1.f : -1.f});
+  cube.faces = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
+                2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
+  const ExtractionResult r = extract_mesh(cube);
+  int edges_found = 0;
+  for (int axis = 0; axis < 3; ++axis)
+    for (int s = 0; s < 4; ++s) {
+      // The edge along `axis` at the other two coordinates (+-1, +-1).
+      bool found = false;
+      for (const Ridge& ridge : r.ridges) {
+        if (ridge.curvature != Curvature::Max || ridge.length < 1.2) continue;
+        int near = 0;
+        for (const Vec3& p : ridge.points) {
+          const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+          const double da = std::abs(p[a] - (s & 1 ? 1 : -1)),
+                       db = std::abs(p[b] - (s & 2 ? 1 : -1));
+          near += da < 0.3 && db < 0.3;
+        }
+        found |= near > 0.8 * ridge.points.size();
+      }
+      edges_found += found;
+    }
+  EXPECT_EQ(edges_found, 12);
+}
+
+}  // namespace
+}  // namespace ridges
