@@ -10,15 +10,19 @@ from . import styles
 from .result import RIDGE_TYPES, Filters
 
 
-def _limits(name, integer=False):
+def _limits(name, integer=False, zero_is_automatic=False):
     """min/max of a numeric setting, from the library's one table (ridges_setting_range), so
     the panel refuses what the library would. None when the library cannot load: the add-on
-    still enables, and Extract then says why it cannot run."""
+    still enables, and Extract then says why it cannot run. Where 0 means "automatic" the
+    minimum is 0 (Blender would otherwise clamp the default 0 up to the range: a resolution of
+    8 knots made a blob of the camel)."""
     try:
         from . import bindings
         lo, hi, _ = bindings.setting_range(name)
     except Exception:
         return {}
+    if zero_is_automatic:
+        lo = min(lo, 0.0)
     cast = int if integer else float
     return {k: cast(v) for k, v in (("min", lo), ("max", hi)) if math.isfinite(v)}
 
@@ -47,12 +51,12 @@ class RidgesSettings(bpy.types.PropertyGroup):
                ("MIN", "Min", "Ridges of the smaller curvature k2 only")])
     scale: FloatProperty(
         name="Feature Scale", default=0.0, soft_max=10.0, precision=4, subtype="DISTANCE",
-        **_limits("scale"),
+        **_limits("scale", False, True),
         description="Closed meshes: the size of the smallest feature that counts, in the "
                     "object's units (0: chosen from the mesh, a few edges or more where the "
                     "mesh is noisy)")
     resolution: IntProperty(
-        name="Resolution", default=0, soft_max=1024, **_limits("resolution", True),
+        name="Resolution", default=0, soft_max=1024, **_limits("resolution", True, True),
         description="Meshes: knots of the field along the longest side (0: automatic, three "
                     "per feature scale)")
     use_iso: BoolProperty(name="Isovalue", default=False,

@@ -155,6 +155,9 @@ class AddonTest(unittest.TestCase):
 
     # -- meshes --------------------------------------------------------------------------------
     def test_ellipsoid_mesh(self):
+        # 0 is "automatic" for these: Blender must not clamp it up to the library's range.
+        self.assertEqual(bpy.context.scene.ridges.resolution, 0)
+        self.assertEqual(bpy.context.scene.ridges.scale, 0.0)
         obj = ellipsoid_object("EllipsoidMesh")
         self.assertEqual(self.extract(obj), {"FINISHED"})
         coll, typed = self.curves_of(obj.name)
