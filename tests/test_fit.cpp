@@ -1,6 +1,7 @@
 // The least-squares field of meshes (fit/) and the confidence stage, against closed forms: the
 // solver's refinement, meshed ellipsoids, spheres and a cube as a user would bring them.
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <cmath>
 #include <random>
@@ -161,6 +162,23 @@ TEST(MeshFit, RotatedMeshedEllipsoidKeepsItsMaxRidgesAndUmbilics) {
   EXPECT_GE(m.covered[0], 0.85);
   EXPECT_EQ(m.umbilics_near, 4u);
   EXPECT_EQ(m.umbilics_spurious, 0u);
+}
+
+// The fit adds every sample's share in a fixed order: the same field on one thread or many.
+TEST(MeshFit, FieldDoesNotDependOnTheThreads) {
+  const TriangleMesh mesh = test::meshed_ellipsoid(3, 2, 1, 50);
+  const LoadedSource many = mesh_to_surface(mesh, SourceSpec{});
+  LoadedSource one;
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    one = mesh_to_surface(mesh, SourceSpec{});
+  }
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 100; ++i) {
+    const Vec3 p{3 * u(rng), 2 * u(rng), u(rng)};
+    EXPECT_EQ(many.surface.field->value(p), one.surface.field->value(p)) << i;
+  }
 }
 
 TEST(MeshFit, MeshedSphereHasNoRidgesAndSaysSo) {

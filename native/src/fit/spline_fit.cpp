@@ -1,14 +1,10 @@
 #include "ridges/fit/spline_fit.hpp"
 
 #include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <numbers>
 #include <string>
 
@@ -100,7 +96,7 @@ double multiplicity(int a, int b, int c) {
 
 class FitProblem {
  public:
-  // `control` is checked in every block of samples: at fine resolutions one pass over them
+  // `control` is checked in every column of samples: at fine resolutions one pass over them
   // takes long enough for a user to notice (Esc in Blender).
   FitProblem(const FitGrid& grid, const std::vector<FitSample>& samples, const SplineFitOptions& o,
              const RunControl& control)
@@ -134,6 +130,16 @@ class FitProblem {
           for (int j = 0; j < n_; ++j) s.b[a][k][j] = tmp[k * n_ + j];
       }
     });
+    // Samples by column (a square of n_ x n_ block starts in y and z), in index order within a
+    // column.
+    columns_y_ = grid.size[1] / n_ + 1;
+    const int columns = columns_y_ * (grid.size[2] / n_ + 1);
+    column_start_.assign(columns + 1, 0);
+    for (const SampleBasis& b : basis_) ++column_start_[column_of(b) + 1];
+    for (int c = 0; c < columns; ++c) column_start_[c + 1] += column_start_[c];
+    std::vector<std::size_t> fill(column_start_.begin(), column_start_.end() - 1);
+    by_column_.resize(basis_.size());
+    for (std::size_t i = 0; i < basis_.size(); ++i) by_column_[fill[column_of(basis_[i])]++] = i;
   }
 
   std::size_t unknowns() const { return free_.size(); }
@@ -157,12 +163,10 @@ class FitProblem {
 
   // Jacobi preconditioner: the diagonal of N.
   std::vector<double> diagonal() const {
-    tbb::enumerable_thread_specific<std::vector<double>> parts(
-        [&] { return std::vector<double>(free_.size(), 0.0); });
-    tbb::parallel_for(std::size_t(0), samples_.size(), [&](std::size_t i) {
+    std::vector<double> d(free_.size(), anchor_);
+    scatter([&](std::size_t i) {
       const SampleBasis& s = basis_[i];
       const double w = samples_[i].weight;
-      std::vector<double>& out = parts.local();
       for (int k = 0; k < n_; ++k)
         for (int j = 0; j < n_; ++j)
           for (int q = 0; q < n_; ++q) {
@@ -180,12 +184,9 @@ class FitProblem {
                   const double v = s.b[0][a][q] * s.b[1][b][j] * s.b[2][c][k];
                   sum += weight * v * v;
                 }
-            out[slot] += w * sum;
+            d[slot] += w * sum;
           }
     });
-    std::vector<double> d(free_.size(), anchor_);
-    for (const auto& part : parts)
-      for (std::size_t i = 0; i < d.size(); ++i) d[i] += part[i];
     return d;
   }
 
@@ -232,48 +233,63 @@ class FitProblem {
         for (int i = 0; i < n_; ++i) *c++ = value(index(first, i, j, k));
   }
 
+  int column_of(const SampleBasis& b) const {
+    return b.first[2] / n_ * columns_y_ + b.first[1] / n_;
+  }
+
+  // Runs add(sample) for every sample, adding into shared arrays without locks and in the same
+  // order every time (results do not depend on the threads): a sample's block spans at most 2
+  // columns along y and along z, so columns of one of the four (y, z) parities touch disjoint
+  // coefficients and run in parallel, each in sample order.
+  template <typename Add>
+  void scatter(const Add& add) const {
+    const int columns = static_cast<int>(column_start_.size()) - 1;
+    const int columns_z = columns / columns_y_;
+    for (int parity = 0; parity < 4; ++parity) {
+      const int py = parity & 1, pz = parity >> 1;
+      const int ny = (columns_y_ - py + 1) / 2, nz = (columns_z - pz + 1) / 2;
+      tbb::parallel_for(0, ny * nz, [&](int task) {
+        control_.check();
+        const int c = (2 * (task / ny) + pz) * columns_y_ + 2 * (task % ny) + py;
+        for (std::size_t k = column_start_[c]; k < column_start_[c + 1]; ++k) add(by_column_[k]);
+      });
+    }
+  }
+
   // y = sum over samples of A_s^T W_s (A_s c - targets), c given by `value`.
   template <typename Value>
   void accumulate(const Value& value, bool targets, std::vector<double>& y) const {
-    tbb::enumerable_thread_specific<std::vector<double>> parts(
-        [&] { return std::vector<double>(free_.size(), 0.0); });
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples_.size(), 256), [&](const auto& r) {
-      control_.check();
-      std::vector<double>& out = parts.local();
-      double c[kMaxN * kMaxN * kMaxN], back[kMaxN * kMaxN * kMaxN];
-      for (std::size_t i = r.begin(); i != r.end(); ++i) {
-        const SampleBasis& s = basis_[i];
-        const FitSample& sample = samples_[i];
-        gather(s.first, value, c);
-        Derivatives d, g = {};
-        contract(c, s, n_, d);
-        const double w = sample.weight;
-        g[0][0][0] = w * d[0][0][0];
-        const Vec3 grad{d[1][0][0], d[0][1][0], d[0][0][1]};
-        const double along = dot(grad, sample.normal);
-        const Vec3 dg = (w * w_unit_ * (along - (targets ? 1.0 : 0.0))) * sample.normal;
-        g[1][0][0] = dg.x;
-        g[0][1][0] = dg.y;
-        g[0][0][1] = dg.z;
-        for (int a = 0; a <= 3; ++a)
-          for (int b = 0; a + b <= 3; ++b) {
-            const int cc = 3 - a - b;
-            g[a][b][cc] = w * w_third_ * multiplicity(a, b, cc) * d[a][b][cc];
-          }
-        std::fill(back, back + n_ * n_ * n_, 0.0);
-        expand(g, s, n_, back);
-        const double* v = back;
-        for (int k = 0; k < n_; ++k)
-          for (int j = 0; j < n_; ++j)
-            for (int q = 0; q < n_; ++q, ++v) {
-              const std::int64_t slot = slot_[index(s.first, q, j, k)];
-              if (slot >= 0) out[slot] += *v;
-            }
-      }
-    });
     y.assign(free_.size(), 0.0);
-    for (const auto& part : parts)
-      for (std::size_t i = 0; i < y.size(); ++i) y[i] += part[i];
+    scatter([&](std::size_t i) {
+      double c[kMaxN * kMaxN * kMaxN], back[kMaxN * kMaxN * kMaxN];
+      const SampleBasis& s = basis_[i];
+      const FitSample& sample = samples_[i];
+      gather(s.first, value, c);
+      Derivatives d, g = {};
+      contract(c, s, n_, d);
+      const double w = sample.weight;
+      g[0][0][0] = w * d[0][0][0];
+      const Vec3 grad{d[1][0][0], d[0][1][0], d[0][0][1]};
+      const double along = dot(grad, sample.normal);
+      const Vec3 dg = (w * w_unit_ * (along - (targets ? 1.0 : 0.0))) * sample.normal;
+      g[1][0][0] = dg.x;
+      g[0][1][0] = dg.y;
+      g[0][0][1] = dg.z;
+      for (int a = 0; a <= 3; ++a)
+        for (int b = 0; a + b <= 3; ++b) {
+          const int cc = 3 - a - b;
+          g[a][b][cc] = w * w_third_ * multiplicity(a, b, cc) * d[a][b][cc];
+        }
+      std::fill(back, back + n_ * n_ * n_, 0.0);
+      expand(g, s, n_, back);
+      const double* v = back;
+      for (int k = 0; k < n_; ++k)
+        for (int j = 0; j < n_; ++j)
+          for (int q = 0; q < n_; ++q, ++v) {
+            const std::int64_t slot = slot_[index(s.first, q, j, k)];
+            if (slot >= 0) y[slot] += *v;
+          }
+    });
   }
 
   const FitGrid& grid_;
@@ -285,6 +301,8 @@ class FitProblem {
   std::vector<std::size_t> free_;
   std::vector<KnotVector> knots_;
   std::vector<SampleBasis> basis_;
+  int columns_y_ = 1;
+  std::vector<std::size_t> column_start_, by_column_;  // samples grouped by scatter() column
 };
 
 double dot_product(const std::vector<double>& a, const std::vector<double>& b) {
