@@ -14,11 +14,9 @@
 namespace ridges::cli {
 
 namespace {
+
 // What the CLI hides by default: ridges within about 1.2 sigma of the noise (confidence.hpp).
 constexpr double kDefaultMinConfidence = 0.5;
-}  // namespace
-
-namespace {
 
 struct ExtractCommandOptions {
   SourceOptions source;

@@ -24,10 +24,11 @@ void SourceOptions::add_to(CLI::App& command) {
   command.add_option("--grid", grid, "VDB grid name (default: the first scalar grid)");
   command.add_option("--scale", scale,
                      "Feature scale: the size of the smallest feature that counts, in model "
-                     "units (closed meshes; default: 3 median edge lengths)");
+                     "units (closed meshes; default: from the mesh, at least 3 median edge "
+                     "lengths, more where its vertices are noisy)");
   command.add_option("--resolution", resolution,
-                     "Advanced: knots along a mesh's longest side (default: two per feature "
-                     "scale; 128 for point clouds and open meshes)");
+                     "Advanced: knots along a mesh's longest side (default: three per feature "
+                     "scale; 128 voxels for point clouds and open meshes)");
   command.add_option("--smoothing", smoothing,
                      "Open meshes and point clouds: Gaussian passes (one voxel) on the distance "
                      "field (default 1 for meshes, 2 for point clouds; 0: none)");

@@ -100,32 +100,46 @@ double mesh_noise(const MeshMeasures& m, double longest) {
   return std::min(m.noise, kMaxNoise * longest);
 }
 
+namespace {
+
+// At least 1/400 and at most 1/4 of the model (a cube of 12 triangles still has features
+// smaller than itself).
+double clamped_feature(double feature, double longest) {
+  return std::clamp(feature, longest / 400, longest / 4);
+}
+
+}  // namespace
+
+double knot_spacing(double feature, double longest) {
+  // Three knots per feature (finer ones cost time and make the fit converge slowly, coarser
+  // ones cannot follow what the penalty leaves), within the resolutions a mesh needs.
+  return std::clamp(feature / 3, longest / 320, longest / 16);
+}
+
 MeshScales mesh_scales(const SourceSpec& spec, double longest, const MeshMeasures& m) {
   MeshScales s;
   // The smallest feature that stands out of the mesh's noise: where noise of the measured
   // amplitude, smoothed at L, puts less than kNoiseShare of a typical third derivative
   // (curvature^2) into phi (the confidence model of confidence.hpp, inverted). Clean meshes
-  // get a few edges; at least 1/400 and at most 1/4 of the model.
+  // get a few edges (clamped_feature bounds it).
   const double kappa = m.typical_curvature();
   const double noise = mesh_noise(m, longest);
   double noise_scale = 0;
   if (kappa > 0 && noise > 0)
     noise_scale = 2 * std::numbers::pi * std::cbrt(0.5 * noise / (kNoiseShare * kappa * kappa));
   noise_scale = std::min(noise_scale, kMaxEdgesPerFeature * m.median_edge);
-  s.feature = spec.scale > 0 ? spec.scale
-                             : std::clamp(std::max(kEdgesPerFeature * m.median_edge, noise_scale),
-                                          longest / 400, longest / 4);
-  // Knots: three per feature (finer ones cost time and make the fit converge slowly, coarser
-  // ones cannot follow what the penalty leaves), within the resolutions a mesh needs.
-  s.voxel = spec.resolution > 0 ? longest / spec.resolution
-                                : std::clamp(s.feature / 3, longest / 320, longest / 16);
+  s.feature =
+      spec.scale > 0
+          ? spec.scale
+          : clamped_feature(std::max(kEdgesPerFeature * m.median_edge, noise_scale), longest);
+  s.voxel = spec.resolution > 0 ? longest / spec.resolution : knot_spacing(s.feature, longest);
   return s;
 }
 
 MeshScales finest_scales(double longest, const MeshMeasures& m) {
   MeshScales s;
-  s.feature = std::clamp(kEdgesPerFeature * m.median_edge, longest / 400, longest / 4);
-  s.voxel = std::clamp(s.feature / 3, longest / 320, longest / 16);
+  s.feature = clamped_feature(kEdgesPerFeature * m.median_edge, longest);
+  s.voxel = knot_spacing(s.feature, longest);
   return s;
 }
 
@@ -157,12 +171,12 @@ FittedField fit_mesh(const CheckedMesh& m, const std::vector<Vec3>& vertices,
 
 }  // namespace
 
-MeshGrid mesh_level_set(const TriangleMesh& mesh, const SourceSpec& spec,
-                        const RunControl& control) {
-  initialize_openvdb();
-  const CheckedMesh m = check_mesh(mesh, control);
-  // The distance field alone (open meshes, `convert`): the resolution of old.
-  const double voxel = m.longest / (spec.resolution > 0 ? spec.resolution : 128);
+namespace {
+
+// The distance field alone (open meshes, `convert`), of a checked mesh.
+MeshGrid level_set_of(const CheckedMesh& m, const SourceSpec& spec, const RunControl& control) {
+  const double voxel =
+      m.longest / (spec.resolution > 0 ? spec.resolution : kDistanceFieldResolution);
   // Facets much larger than a voxel are geometry to the distance field: their creases would come
   // out as a grid of ridges. The smoothing then spans half the median edge (up to 4 voxels),
   // and the narrow band widens so the filter never reaches its edge.
@@ -201,6 +215,14 @@ MeshGrid mesh_level_set(const TriangleMesh& mesh, const SourceSpec& spec,
   return out;
 }
 
+}  // namespace
+
+MeshGrid mesh_level_set(const TriangleMesh& mesh, const SourceSpec& spec,
+                        const RunControl& control) {
+  initialize_openvdb();
+  return level_set_of(check_mesh(mesh, control), spec, control);
+}
+
 LoadedSource level_set_source(MeshGrid&& g, const SourceSpec& spec, SourceKind kind) {
   LoadedSource out = vdb_grid_source<openvdb::FloatGrid>(g.grid, spec.degree);
   out.surface.iso = spec.iso.value_or(g.iso);
@@ -216,7 +238,7 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
   initialize_openvdb();
   const CheckedMesh m = check_mesh(mesh, control);
   if (!m.closed_manifold)
-    return level_set_source(mesh_level_set(mesh, spec, control.part(0, 1)), spec, SourceKind::Mesh);
+    return level_set_source(level_set_of(m, spec, control), spec, SourceKind::Mesh);
 
   std::vector<Vec3> vertices(m.points.size());
   for (std::size_t v = 0; v < vertices.size(); ++v)
@@ -226,7 +248,6 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
     for (int k = 0; k < 3; ++k) triangles[f][k] = static_cast<std::int32_t>(m.triangles[f][k]);
   const MeshMeasures measures = measure_mesh(vertices, triangles);
   const double noise = mesh_noise(measures, m.longest);
-  std::vector<std::string> out_notices;
 
   // Closed: the exact distance's narrow band, refitted to the mesh (fitted_field.hpp). Where the
   // noise-driven scale loses parts (thin legs, fingers) or detail (the fit strays from the mesh
@@ -240,16 +261,11 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
                            fit.report.rms_offset > kDetailRatio * std::max(noise, 1e-300));) {
     // Half the scale each time, down to a few edges (each fit costs about 4x the last).
     scales.feature = std::max(0.5 * scales.feature, finest.feature);
-    scales.voxel = std::clamp(scales.feature / 3, m.longest / 320, m.longest / 16);
+    scales.voxel = knot_spacing(scales.feature, m.longest);
     const double next = part + 0.5 * (1 - part);
     fit = fit_mesh(m, vertices, triangles, scales, spec, control.part(part, next));
     part = next;
   }
-  if (fit.report.lost_share > kLostShare)
-    out_notices.push_back(number(100 * fit.report.lost_share) + " % of the mesh lies more than " +
-                          number(0.25 * scales.feature) +
-                          " from the field: parts thinner than about the feature scale " +
-                          number(scales.feature) + " are lost (a smaller --scale keeps them)");
 
   LoadedSource out;
   out.surface.field = fit.field;
@@ -259,7 +275,11 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
   out.flat_curvature = source_defaults(SourceKind::Mesh).flat_curvature;
   out.feature_scale = scales.feature;
   out.noise = noise;
-  out.notices = std::move(out_notices);
+  if (fit.report.lost_share > kLostShare)
+    out.notices.push_back(number(100 * fit.report.lost_share) + " % of the mesh lies more than " +
+                          number(SplineFitOptions{}.lost_fraction * scales.feature) +
+                          " from the field: parts thinner than about the feature scale " +
+                          number(scales.feature) + " are lost (a smaller --scale keeps them)");
   if (m.degenerate)
     out.notices.push_back(std::to_string(m.degenerate) + " degenerate triangles were ignored");
   return out;

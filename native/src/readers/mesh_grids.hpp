@@ -26,6 +26,10 @@ inline constexpr double kMaxEdgesPerFeature = 25;
 inline constexpr double kLostShare = 1e-3;
 // A fit farther from the mesh (rms) than this many times its noise smoothed away real detail.
 inline constexpr double kDetailRatio = 3;
+// Voxels along the longest side of the distance fields of open meshes and point clouds.
+inline constexpr int kDistanceFieldResolution = 128;
+// The fit's knot spacing for a feature scale: three knots per feature, within bounds.
+double knot_spacing(double feature, double longest);
 struct MeshScales {
   double feature = 0, voxel = 0;
 };

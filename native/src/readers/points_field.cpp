@@ -72,7 +72,9 @@ MeshGrid points_level_set(const std::vector<Vec3>& pts, const SourceSpec& spec,
   // most radius / 1.5 or OpenVDB skips the particle.
   ParticleList list;
   list.radius = 2.0 * spacing;
-  const double voxel = std::min(longest / (spec.resolution > 0 ? spec.resolution : 128), list.radius / 1.6);
+  const double voxel =
+      std::min(longest / (spec.resolution > 0 ? spec.resolution : kDistanceFieldResolution),
+               list.radius / 1.6);
   const float half_width = static_cast<float>(spec.degree + 3);
   const double shell_area = 2.0 * ((hi.x - lo.x) * (hi.y - lo.y) + (hi.y - lo.y) * (hi.z - lo.z) +
                                    (hi.z - lo.z) * (hi.x - lo.x));
