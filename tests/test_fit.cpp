@@ -189,15 +189,37 @@ TEST(MeshFit, MeshedSphereHasNoRidgesAndSaysSo) {
   EXPECT_NE(r.stats.notes.front().find("sphere"), std::string::npos) << r.stats.notes.front();
 }
 
-// Blender's default cube: 8 vertices, 12 triangles. Its field rounds the edges at the feature
-// scale: each edge becomes a crest.
-TEST(MeshFit, CubeGivesTwelveEdgeCrests) {
+TriangleMesh cube_mesh() {
   TriangleMesh cube;
   for (int i = 0; i < 8; ++i)
     cube.xyz.insert(cube.xyz.end(), {i & 1 ? 1.f : -1.f, i & 2 ? 1.f : -1.f, i & 4 ? 1.f : -1.f});
   cube.faces = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
                 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
-  const ExtractionResult r = extract_mesh(cube);
+  return cube;
+}
+
+// Every size the field takes from the mesh (its scale, knots, noise cap) is rotation invariant:
+// a cube's bounding box is 1.7x longer along a diagonal, and with it the scale was.
+TEST(MeshFit, FeatureScaleAndNoiseDoNotTurnWithTheMesh) {
+  std::mt19937_64 rng(3);
+  const test::Rotation R = test::random_rotation(rng);
+  for (const TriangleMesh& mesh : {cube_mesh(), test::meshed_ellipsoid(3, 2, 1, 40)}) {
+    TriangleMesh turned = mesh;
+    for (std::size_t i = 0; i < turned.xyz.size(); i += 3) {
+      const Vec3 p = R.apply({mesh.xyz[i], mesh.xyz[i + 1], mesh.xyz[i + 2]});
+      for (int a = 0; a < 3; ++a) turned.xyz[i + a] = static_cast<float>(p[a]);
+    }
+    const LoadedSource plain = mesh_to_surface(mesh, SourceSpec{});
+    const LoadedSource rotated = mesh_to_surface(turned, SourceSpec{});
+    EXPECT_NEAR(rotated.feature_scale, plain.feature_scale, 1e-5 * plain.feature_scale);
+    EXPECT_NEAR(rotated.noise, plain.noise, 1e-3 * plain.noise);
+  }
+}
+
+// Blender's default cube: 8 vertices, 12 triangles. Its field rounds the edges at the feature
+// scale: each edge becomes a crest.
+TEST(MeshFit, CubeGivesTwelveEdgeCrests) {
+  const ExtractionResult r = extract_mesh(cube_mesh());
   int edges_found = 0;
   for (int axis = 0; axis < 3; ++axis)
     for (int s = 0; s < 4; ++s) {

@@ -28,6 +28,10 @@ struct CheckedMesh {
   std::vector<openvdb::Vec3s> points;
   std::vector<openvdb::Vec3I> triangles;  // degenerate ones dropped
   double area = 0, longest = 0, median_edge = 0;
+  // Twice the largest distance of a vertex from the vertices' centroid: the model's size for
+  // every choice the field makes, because it does not change when the mesh is rotated (the
+  // bounding box's longest side changes by up to sqrt 3, and with it the scale and the ridges).
+  double size = 0;
   bool closed_manifold = true;
   std::size_t degenerate = 0;
 };
@@ -78,6 +82,11 @@ CheckedMesh check_mesh(const TriangleMesh& mesh, const RunControl& control) {
   for (const auto& [e, count] : edges) out.closed_manifold &= count == 2;
   out.longest = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
   if (!(out.longest > 0)) throw Error("the mesh is flat in every direction");
+  Vec3 centroid{0, 0, 0};
+  for (const openvdb::Vec3s& p : out.points) centroid = centroid + Vec3{p.x(), p.y(), p.z()};
+  centroid = (1.0 / static_cast<double>(nv)) * centroid;
+  for (const openvdb::Vec3s& p : out.points)
+    out.size = std::max(out.size, 2 * norm(Vec3{p.x(), p.y(), p.z()} - centroid));
   std::vector<double> lengths;
   lengths.reserve(edges.size());
   for (const auto& [e, count] : edges)
@@ -95,35 +104,36 @@ std::string number(double v) {
 
 }  // namespace
 
-double mesh_noise(const MeshMeasures& m, double longest) {
+double mesh_noise(const MeshMeasures& m, double size) {
   // A polyhedron of a few faces (a cube) has corners, not noise.
-  return std::min(m.noise, kMaxNoise * longest);
+  return std::min(m.noise, kMaxNoise * size);
 }
 
 namespace {
 
 // At least 1/400 and at most 1/4 of the model (a cube of 12 triangles still has features
 // smaller than itself).
-double clamped_feature(double feature, double longest) {
-  return std::clamp(feature, longest / 400, longest / 4);
+double clamped_feature(double feature, double size) {
+  return std::clamp(feature, size / 400, size / 4);
 }
 
 }  // namespace
 
-double knot_spacing(double feature, double longest) {
+double knot_spacing(double feature, double size) {
   // Three knots per feature (finer ones cost time and make the fit converge slowly, coarser
   // ones cannot follow what the penalty leaves), within the resolutions a mesh needs.
-  return std::clamp(feature / 3, longest / 320, longest / 16);
+  return std::clamp(feature / 3, size / 320, size / 16);
 }
 
-MeshScales mesh_scales(const SourceSpec& spec, double longest, const MeshMeasures& m) {
+MeshScales mesh_scales(const SourceSpec& spec, double size, double longest,
+                       const MeshMeasures& m) {
   MeshScales s;
   // The smallest feature that stands out of the mesh's noise: where noise of the measured
   // amplitude, smoothed at L, puts less than kNoiseShare of a typical third derivative
   // (curvature^2) into phi (the confidence model of confidence.hpp, inverted). Clean meshes
   // get a few edges (clamped_feature bounds it).
   const double kappa = m.typical_curvature();
-  const double noise = mesh_noise(m, longest);
+  const double noise = mesh_noise(m, size);
   double noise_scale = 0;
   if (kappa > 0 && noise > 0)
     noise_scale = 2 * std::numbers::pi * std::cbrt(0.5 * noise / (kNoiseShare * kappa * kappa));
@@ -131,15 +141,16 @@ MeshScales mesh_scales(const SourceSpec& spec, double longest, const MeshMeasure
   s.feature =
       spec.scale > 0
           ? spec.scale
-          : clamped_feature(std::max(kEdgesPerFeature * m.median_edge, noise_scale), longest);
-  s.voxel = spec.resolution > 0 ? longest / spec.resolution : knot_spacing(s.feature, longest);
+          : clamped_feature(std::max(kEdgesPerFeature * m.median_edge, noise_scale), size);
+  // --resolution counts voxels along the longest side, as for every grid the tool makes.
+  s.voxel = spec.resolution > 0 ? longest / spec.resolution : knot_spacing(s.feature, size);
   return s;
 }
 
-MeshScales finest_scales(double longest, const MeshMeasures& m) {
+MeshScales finest_scales(double size, const MeshMeasures& m) {
   MeshScales s;
-  s.feature = clamped_feature(kEdgesPerFeature * m.median_edge, longest);
-  s.voxel = knot_spacing(s.feature, longest);
+  s.feature = clamped_feature(kEdgesPerFeature * m.median_edge, size);
+  s.voxel = knot_spacing(s.feature, size);
   return s;
 }
 
@@ -247,21 +258,21 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
   for (std::size_t f = 0; f < triangles.size(); ++f)
     for (int k = 0; k < 3; ++k) triangles[f][k] = static_cast<std::int32_t>(m.triangles[f][k]);
   const MeshMeasures measures = measure_mesh(vertices, triangles);
-  const double noise = mesh_noise(measures, m.longest);
+  const double noise = mesh_noise(measures, m.size);
 
   // Closed: the exact distance's narrow band, refitted to the mesh (fitted_field.hpp). Where the
   // noise-driven scale loses parts (thin legs, fingers) or detail (the fit strays from the mesh
   // by more than its noise), the scale is halved, down to a few edges.
-  MeshScales scales = mesh_scales(spec, m.longest, measures);
+  MeshScales scales = mesh_scales(spec, m.size, m.longest, measures);
   FittedField fit = fit_mesh(m, vertices, triangles, scales, spec, control.part(0, 0.5));
-  const MeshScales finest = finest_scales(m.longest, measures);
+  const MeshScales finest = finest_scales(m.size, measures);
   for (double part = 0.5; spec.scale <= 0 && spec.resolution <= 0 &&
                           finest.feature < scales.feature &&
                           (fit.report.lost_share > kLostShare ||
                            fit.report.rms_offset > kDetailRatio * std::max(noise, 1e-300));) {
     // Half the scale each time, down to a few edges (each fit costs about 4x the last).
     scales.feature = std::max(0.5 * scales.feature, finest.feature);
-    scales.voxel = knot_spacing(scales.feature, m.longest);
+    scales.voxel = knot_spacing(scales.feature, m.size);
     const double next = part + 0.5 * (1 - part);
     fit = fit_mesh(m, vertices, triangles, scales, spec, control.part(part, next));
     part = next;

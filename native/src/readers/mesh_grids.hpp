@@ -17,10 +17,12 @@ struct MeshGrid {
 };
 
 // The feature scale and the knot spacing of a mesh's field (SourceSpec::scale, ::resolution;
-// 0 chooses from the mesh).
+// 0 chooses from the mesh). `size` is the model's rotation-invariant size (twice the largest
+// distance of a vertex from the centroid), `longest` its bounding box's longest side (what
+// --resolution counts voxels along).
 inline constexpr double kEdgesPerFeature = 3;
 inline constexpr double kNoiseShare = 0.05;
-inline constexpr double kMaxNoise = 2e-3;  // of the longest side
+inline constexpr double kMaxNoise = 2e-3;  // of the size
 inline constexpr double kMaxEdgesPerFeature = 25;
 // A fit that leaves more than this share of the mesh far from its surface lost parts of it.
 inline constexpr double kLostShare = 1e-3;
@@ -29,15 +31,16 @@ inline constexpr double kDetailRatio = 3;
 // Voxels along the longest side of the distance fields of open meshes and point clouds.
 inline constexpr int kDistanceFieldResolution = 128;
 // The fit's knot spacing for a feature scale: three knots per feature, within bounds.
-double knot_spacing(double feature, double longest);
+double knot_spacing(double feature, double size);
 struct MeshScales {
   double feature = 0, voxel = 0;
 };
-MeshScales mesh_scales(const SourceSpec& spec, double longest, const MeshMeasures& measures);
+MeshScales mesh_scales(const SourceSpec& spec, double size, double longest,
+                       const MeshMeasures& measures);
 // The scale of a few edges (the floor of mesh_scales): what a fit that lost parts retries with.
-MeshScales finest_scales(double longest, const MeshMeasures& measures);
+MeshScales finest_scales(double size, const MeshMeasures& measures);
 // The measured noise, at most kMaxNoise of the model (a few-face polyhedron has corners).
-double mesh_noise(const MeshMeasures& measures, double longest);
+double mesh_noise(const MeshMeasures& measures, double size);
 
 MeshGrid mesh_level_set(const TriangleMesh& mesh, const SourceSpec& spec,
                         const RunControl& control);
