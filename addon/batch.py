@@ -47,7 +47,8 @@ def parse(argv):
     p.add_argument("--iso", type=float)
     p.add_argument("--grid", default="")
     p.add_argument("--scale", type=float, default=0.0,
-                   help="feature scale in model units (closed meshes; 0: from the mesh)")
+                   help="feature scale in model units (closed meshes, NRRD/NIfTI/raw volumes; "
+                        "0: from the mesh, volumes as given)")
     p.add_argument("--resolution", type=int, default=0)
     p.add_argument("--smoothing", type=int, default=-1)
     p.add_argument("--curvatures", default="BOTH", choices=["BOTH", "MAX", "MIN"])

@@ -72,13 +72,12 @@ int main(int argc, char** argv) {
       auto t2 = std::chrono::steady_clock::now();
       for (Ridge& r : moved.result.ridges)
         for (Vec3& p : r.points) p = R.apply_inverse(p - t);
-      const test::RidgeAgreement a =
-          test::agreement(plain.result, moved.result, 0.005 * diagonal);
+      const test::RidgeAgreement a = test::agreement(plain.result, moved.result, 0.005 * diagonal);
       std::string name = path.substr(path.find_last_of('/') + 1);
-      std::printf("%-16s %7zu %7zu %6.1f%% %6.1f%% %6.1f%% %6.1f%% %7.2f %7.2f %9.3g %9.3g\n", name.c_str(),
-                  plain.result.ridges.size(), moved.result.ridges.size(), 100 * a.share[0][0],
-                  100 * a.share[0][1], 100 * a.share[1][0], 100 * a.share[1][1],
-                  std::chrono::duration<double>(t1 - t0).count(),
+      std::printf("%-16s %7zu %7zu %6.1f%% %6.1f%% %6.1f%% %6.1f%% %7.2f %7.2f %9.3g %9.3g\n",
+                  name.c_str(), plain.result.ridges.size(), moved.result.ridges.size(),
+                  100 * a.share[0][0], 100 * a.share[0][1], 100 * a.share[1][0],
+                  100 * a.share[1][1], std::chrono::duration<double>(t1 - t0).count(),
                   std::chrono::duration<double>(t2 - t1).count(), plain.options.feature_scale,
                   moved.options.feature_scale);
       std::fflush(stdout);

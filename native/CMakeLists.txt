@@ -74,6 +74,7 @@ ridges_library(ridges_readers
   src/readers/vdb_source.cpp
   src/readers/vdb_files.cpp
   src/readers/volume_files.cpp
+  src/readers/volume_noise.cpp
   src/readers/convert.cpp)
 target_include_directories(ridges_readers SYSTEM PRIVATE ${TEEM_INCLUDE_DIR} ${NIFTI_INCLUDE_DIR}
   ${NIFTI_INCLUDE_DIR}/nifti)

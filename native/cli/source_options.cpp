@@ -24,8 +24,10 @@ void SourceOptions::add_to(CLI::App& command) {
   command.add_option("--grid", grid, "VDB grid name (default: the first scalar grid)");
   command.add_option("--scale", scale,
                      "Feature scale: the size of the smallest feature that counts, in model "
-                     "units (closed meshes; default: from the mesh, at least 3 median edge "
-                     "lengths, more where its vertices are noisy)");
+                     "units. Closed meshes: default from the mesh, at least 3 median edge "
+                     "lengths, more where its vertices are noisy. NRRD, NIfTI and raw volumes: "
+                     "default as given; a larger scale smooths the voxels first (Gaussian, "
+                     "per-axis spacing honoured)");
   command.add_option("--resolution", resolution,
                      "Advanced: knots along a mesh's longest side (default: three per feature "
                      "scale; 128 voxels for point clouds and open meshes)");

@@ -16,9 +16,7 @@ struct RidgeAgreement {
   // measured set has no ridge of that curvature at all.
   double share[2][2] = {{1, 1}, {1, 1}};
   double length[2][2] = {{0, 0}, {0, 0}};
-  double worst() const {
-    return std::min({share[0][0], share[0][1], share[1][0], share[1][1]});
-  }
+  double worst() const { return std::min({share[0][0], share[0][1], share[1][0], share[1][1]}); }
 };
 
 inline RidgeAgreement agreement(const ExtractionResult& a, const ExtractionResult& b,

@@ -21,6 +21,9 @@ void assess_ridges(std::vector<Ridge>& ridges, const ConfidenceModel& model) {
   const bool exact = model.exact();
   const double sigma = exact ? 0.0 : model.third_derivative_noise();
   const double sigma_k = exact ? 0.0 : model.curvature_noise();
+  const double slope_sigma =
+      exact ? 0.0
+            : (model.slope_noise > 0 ? model.slope_noise : sigma / (0.5 * model.feature_scale));
   for (Ridge& r : ridges) {
     const std::size_t n = r.points.size();
     r.confidence = 1;
@@ -30,7 +33,7 @@ void assess_ridges(std::vector<Ridge>& ridges, const ConfidenceModel& model) {
     for (std::size_t i = 0; i < n; ++i) {
       std::size_t j = i;
       if (r.phi_slope[i] == 0 && n > 1) j = i + 1 < n ? i + 1 : i - 1;
-      r.point_confidence[i] = confidence_of(r.phi_slope[j] * 0.5 * model.feature_scale / sigma) *
+      r.point_confidence[i] = confidence_of(r.phi_slope[j] / slope_sigma) *
                               confidence_of(std::abs(r.k1[j] - r.k2[j]) / sigma_k);
     }
     double sum = 0, length = 0;

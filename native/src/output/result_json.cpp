@@ -106,6 +106,7 @@ Json parameters_json(const RunResult& run) {
               {"min_strength", e.min_strength},
               {"flat_curvature", e.flat_curvature},
               {"feature_scale", e.feature_scale},
+              {"slope_noise", e.slope_noise},
               {"noise", e.noise},
               {"min_confidence", e.min_confidence},
               {"threads", run.result.stats.threads}};

@@ -125,8 +125,7 @@ double knot_spacing(double feature, double size) {
   return std::clamp(feature / 3, size / 320, size / 16);
 }
 
-MeshScales mesh_scales(const SourceSpec& spec, double size, double longest,
-                       const MeshMeasures& m) {
+MeshScales mesh_scales(const SourceSpec& spec, double size, double longest, const MeshMeasures& m) {
   MeshScales s;
   // The smallest feature that stands out of the mesh's noise: where noise of the measured
   // amplitude, smoothed at L, puts less than kNoiseShare of a typical third derivative
@@ -138,10 +137,9 @@ MeshScales mesh_scales(const SourceSpec& spec, double size, double longest,
   if (kappa > 0 && noise > 0)
     noise_scale = 2 * std::numbers::pi * std::cbrt(0.5 * noise / (kNoiseShare * kappa * kappa));
   noise_scale = std::min(noise_scale, kMaxEdgesPerFeature * m.median_edge);
-  s.feature =
-      spec.scale > 0
-          ? spec.scale
-          : clamped_feature(std::max(kEdgesPerFeature * m.median_edge, noise_scale), size);
+  s.feature = spec.scale > 0
+                  ? spec.scale
+                  : clamped_feature(std::max(kEdgesPerFeature * m.median_edge, noise_scale), size);
   // --resolution counts voxels along the longest side, as for every grid the tool makes.
   s.voxel = spec.resolution > 0 ? longest / spec.resolution : knot_spacing(s.feature, size);
   return s;

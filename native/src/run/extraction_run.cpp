@@ -72,6 +72,7 @@ RunResult run_extraction(const RunRequest& request, const RunControl& control) {
   run.options.flat_curvature = request.flat_curvature.value_or(source.flat_curvature);
   run.options.noise = source.noise;
   run.options.feature_scale = source.feature_scale;
+  run.options.slope_noise = source.slope_noise;
   run.result = extract_ridges(source.surface, run.options, control.part(load_end, extract_end));
   if (request.surface_mesh) {
     control.report("surface mesh", extract_end);

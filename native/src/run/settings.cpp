@@ -29,6 +29,7 @@ const std::vector<SettingRange>& setting_ranges() {
       {"min_confidence", 0, 1},
       {"noise", 0, INFINITY},
       {"feature_scale", 0, INFINITY},
+      {"slope_noise", 0, INFINITY},
   };
   return table;
 }
@@ -75,6 +76,7 @@ void validate_extraction_options(const ExtractionOptions& o) {
   check("min_confidence", o.min_confidence);
   check("noise", o.noise);
   check("feature_scale", o.feature_scale);
+  check("slope_noise", o.slope_noise);
   if (!o.max_ridges && !o.min_ridges) throw Error("no curvature selected (max, min or both)");
 }
 

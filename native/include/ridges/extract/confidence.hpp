@@ -10,7 +10,8 @@
 // the curvature noise noise (2 pi / L)^2 / 2 the principal directions, and with them phi, are
 // noise too: a ridge point's confidence is also that of z = |k1 - k2| / that noise, and the seed
 // stage counts such samples as umbilic (a meshed sphere is umbilic everywhere, not a net of
-// ridges).
+// ridges). A source that knows the noise of phi's slope itself (a volume's voxel noise through
+// the B-spline's fourth derivatives) gives it: z = |grad_S phi| / slope_noise.
 #pragma once
 
 #include <vector>
@@ -22,6 +23,7 @@ namespace ridges {
 struct ConfidenceModel {
   double noise = 0;          // rms position error of the surface (0: exact)
   double feature_scale = 0;  // the scale its field was made for
+  double slope_noise = 0;    // of |grad_S phi|; 0: sigma / (L / 2), the mesh model
   bool exact() const { return !(noise > 0 && feature_scale > 0); }
   // Uncertainty of third derivatives (phi, b) at this scale.
   double third_derivative_noise() const;

@@ -27,6 +27,9 @@ struct ExtractionOptions {
   // scale its field was made for, both in field units (0: an exact surface, confidence 1).
   double noise = 0;
   double feature_scale = 0;
+  // Noise of |grad_S phi| (field units), when the source knows it (volumes: their voxels'
+  // noise through the B-spline's fourth derivatives); 0: from noise and feature_scale.
+  double slope_noise = 0;
   // Ridges and umbilics below this confidence (0..1) are dropped. 0 keeps everything.
   double min_confidence = 0;
   int max_points_per_ridge = 200000;

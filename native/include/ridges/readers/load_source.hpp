@@ -30,7 +30,7 @@ struct SourceSpec {
   std::optional<Interior> interior;  // unset: the source's default (DESIGN.md section 1)
   std::string grid;                  // VDB grid name (default: the first scalar grid)
   // The size of the smallest feature that counts, in model units (0: from the data: a few median
-  // edges of a mesh). Closed meshes only so far.
+  // edges of a mesh; a volume as given). Closed meshes and NRRD / NIfTI / raw volumes so far.
   double scale = 0;
   int resolution = 0;  // meshes and point clouds: voxels along the longest side (0: automatic;
                        // 128 for point clouds and open meshes)
@@ -47,6 +47,7 @@ struct LoadedSource {
   std::vector<std::string> notices;  // things the user should know (defaults taken, repairs)
   double feature_scale = 0;          // the scale the field was made for (0: as given)
   double noise = 0;           // rms distance of the input from the field's surface (0: exact)
+  double slope_noise = 0;     // ExtractionOptions::slope_noise (0: from noise and scale)
   double flat_curvature = 0;  // suggested ExtractionOptions::flat_curvature (source_defaults.hpp)
 };
 

@@ -1,0 +1,45 @@
+// How much of a voxel volume's field is noise (issue 11, confidence for scans): the voxels'
+// white noise, measured from the data, passed through the B-spline kernel to the field's second
+// and third derivatives and divided by the field's gradient at the isosurface, becomes the
+// surface's curvature and third-derivative noise: the ConfidenceModel (confidence.hpp) of the
+// volume, as a (noise, feature scale) pair.
+#pragma once
+
+#include "ridges/field/bspline_field.hpp"
+#include "ridges/field/dense_grid.hpp"
+
+namespace ridges {
+
+// Standard deviation of the voxels' noise: per voxel near the isosurface (its 3x3x3 block
+// straddles `iso`), the rms residual of a least-squares quadratic over the block (17 degrees of
+// freedom: smooth signal, edges included up to second order, leave little); the median over
+// those voxels, corrected to the chi-square median. 0 when no block straddles the isosurface.
+double voxel_noise(const DenseGrid& grid, double iso);
+
+struct VolumeNoise {
+  double voxel_sigma = 0;      // voxel_noise
+  double gradient = 0;         // median |grad f| at the isosurface
+  double curvature_sigma = 0;  // noise of the surface's curvatures
+  double third_sigma = 0;      // noise of its third derivatives (phi, the umbilic cubic)
+  double slope_sigma = 0;      // noise of phi's slope (fourth derivatives)
+  // The ConfidenceModel with these sigmas: L = 2 pi curvature / third, noise = 2 curvature
+  // (L / 2 pi)^2 (0 and 0: exact, when the voxels show no noise).
+  double feature_scale = 0, noise = 0;
+};
+
+// `raw`: the voxels as read (their noise is measured there); `blur`: the Gaussian (standard
+// deviations in voxels per axis) that smoothed them into the field's coefficients.
+VolumeNoise volume_noise(const DenseGrid& raw, const BSplineField& field, double iso, int degree,
+                         const Vec3& blur = {0, 0, 0});
+
+// Per-axis standard deviations (voxels) of the Gaussian that, with the degree's B-spline kernel,
+// smooths at feature scale L: total sigma L / 2 pi (the mesh fit's cut-off), of which the
+// B-spline gives sqrt((degree + 1) / 12) knots. Axes with coarser voxels get less (anisotropic
+// spacing honoured); 0 where the B-spline alone is already that smooth.
+Vec3 scale_blur(const Vec3& spacing, double feature_scale, int degree);
+
+// The grid's values convolved with that Gaussian (separable, truncated at 3 sigma, edges
+// clamped). Throws ridges::Error when the kernel would be wider than the grid.
+void blur_grid(DenseGrid& grid, const Vec3& blur);
+
+}  // namespace ridges

@@ -1,0 +1,188 @@
+// The noise model of voxel volumes (volume_noise.hpp) against independent measures: a known
+// white noise added to smooth volumes, Monte Carlo derivatives of a B-spline over pure noise,
+// and Gaussian smoothing that must keep polynomials and honour the voxel spacing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "ridges/error.hpp"
+#include "ridges/extract/extract_ridges.hpp"
+#include "ridges/field/dense_grid.hpp"
+#include "ridges/readers/load_source.hpp"
+#include "ridges/readers/volume_noise.hpp"
+#include "support/ellipsoid_ridges.hpp"
+
+namespace ridges {
+namespace {
+
+// The ellipsoid x^2/9 + y^2/4 + z^2 = 1 as a density (inside above the isovalue 0), sampled
+// h apart, plus white noise of standard deviation `sigma`.
+DenseGrid ellipsoid_volume(double h, double sigma, unsigned seed, Vec3 spacing_scale = {1, 1, 1}) {
+  DenseGrid g;
+  const Vec3 spacing{h * spacing_scale.x, h * spacing_scale.y, h * spacing_scale.z};
+  for (int a = 0; a < 3; ++a) g.size[a] = static_cast<int>(std::ceil(8.0 / spacing[a])) + 1;
+  g.spacing = spacing;
+  g.origin = {-0.5 * spacing.x * (g.size[0] - 1), -0.5 * spacing.y * (g.size[1] - 1),
+              -0.5 * spacing.z * (g.size[2] - 1)};
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0, sigma > 0 ? sigma : 1);
+  g.values.resize(static_cast<std::size_t>(g.size[0]) * g.size[1] * g.size[2]);
+  std::size_t n = 0;
+  for (int k = 0; k < g.size[2]; ++k)
+    for (int j = 0; j < g.size[1]; ++j)
+      for (int i = 0; i < g.size[0]; ++i) {
+        const double x = g.origin.x + i * spacing.x, y = g.origin.y + j * spacing.y,
+                     z = g.origin.z + k * spacing.z;
+        g.values[n++] = 1 - (x * x / 9 + y * y / 4 + z * z) + (sigma > 0 ? noise(rng) : 0.0);
+      }
+  return g;
+}
+
+TEST(VolumeNoise, MeasuresTheWhiteNoiseAddedToASmoothVolume) {
+  EXPECT_LT(voxel_noise(ellipsoid_volume(0.1, 0, 1), 0), 1e-6);  // a quadric: no residual
+  for (double sigma : {0.003, 0.03}) {
+    const double measured = voxel_noise(ellipsoid_volume(0.1, sigma, 2), 0);
+    EXPECT_NEAR(measured, sigma, 0.05 * sigma) << sigma;
+  }
+}
+
+// The field's third derivative over a volume of pure white noise, at random points: its
+// spread is what volume_noise predicts from the kernel (with and without a blur).
+TEST(VolumeNoise, ThirdDerivativeNoiseMatchesMonteCarlo) {
+  for (double blur : {0.0, 1.5}) {
+    DenseGrid g;
+    g.size = {40, 40, 40};
+    g.spacing = {0.5, 0.5, 0.5};
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> noise(0, 1);
+    g.values.resize(40 * 40 * 40);
+    for (double& v : g.values) v = noise(rng);
+    blur_grid(g, {blur, blur, blur});
+    const BSplineField field = make_grid_field(g, 5);
+    std::uniform_real_distribution<double> u(3, 16.5);
+    double sum2 = 0, sum3 = 0, sum4 = 0;
+    const int n = 20000;
+    for (int i = 0; i < n; ++i) {
+      const FieldJet jet = field.evaluate({u(rng), u(rng), u(rng)}, 4);
+      sum2 += jet(2, 0, 0) * jet(2, 0, 0);
+      sum3 += jet(3, 0, 0) * jet(3, 0, 0);
+      sum4 += jet(4, 0, 0) * jet(4, 0, 0);
+    }
+    // volume_noise divides by |grad f| and averages the axes: on a cube of voxels and a ramp of
+    // unit slope (its isosurface a plane) it predicts each axis's own spread per unit noise.
+    const double predicted2 = std::sqrt(sum2 / n), predicted3 = std::sqrt(sum3 / n),
+                 predicted4 = std::sqrt(sum4 / n);
+    EXPECT_GT(predicted3, 0);
+    // The model's ratio of third to second derivative noise is independent of the gradient.
+    VolumeNoise model;
+    {
+      DenseGrid raw;
+      raw.size = {40, 40, 40};
+      raw.spacing = g.spacing;
+      raw.values.resize(40 * 40 * 40);
+      std::mt19937_64 rng3(6);
+      for (int k = 0; k < 40; ++k)
+        for (int j = 0; j < 40; ++j)
+          for (int i = 0; i < 40; ++i)
+            raw.values[i + 40 * (j + 40 * k)] = 0.5 * i + 0.01 * noise(rng3);  // slope 1
+      DenseGrid smooth = raw;
+      blur_grid(smooth, {blur, blur, blur});
+      model = volume_noise(raw, make_grid_field(smooth, 5), 10, 5, {blur, blur, blur});
+    }
+    ASSERT_GT(model.voxel_sigma, 0);
+    EXPECT_NEAR(model.voxel_sigma, 0.01, 0.001);
+    EXPECT_NEAR(model.gradient, 1, 0.01);
+    // Per unit voxel noise and unit gradient, against the Monte Carlo spread.
+    EXPECT_NEAR(model.curvature_sigma / model.voxel_sigma, predicted2, 0.06 * predicted2) << blur;
+    EXPECT_NEAR(model.third_sigma / model.voxel_sigma, predicted3, 0.06 * predicted3) << blur;
+    EXPECT_NEAR(model.slope_sigma / model.voxel_sigma, predicted4, 0.06 * predicted4) << blur;
+  }
+}
+
+TEST(VolumeNoise, BlurKeepsLinesAndHonoursTheSpacing) {
+  const Vec3 b = scale_blur({1, 1, 2}, 12, 5);
+  EXPECT_GT(b.x, b.z);
+  EXPECT_NEAR(b.x, b.y, 1e-12);
+  // Total sigma L / 2 pi: the blur and the B-spline's own add in quadrature.
+  EXPECT_NEAR(b.x * b.x + 0.5, std::pow(12 / (2 * std::numbers::pi), 2), 1e-9);
+  EXPECT_EQ(scale_blur({1, 1, 1}, 1, 5).x, 0);  // finer than the B-spline: nothing to do
+  DenseGrid g;
+  g.size = {30, 20, 20};
+  g.values.resize(30 * 20 * 20);
+  for (std::size_t i = 0; i < g.values.size(); ++i)
+    g.values[i] = 0.25 * static_cast<double>(i % 30);
+  const DenseGrid before = g;
+  blur_grid(g, {2, 2, 2});
+  for (int i = 7; i < 23; ++i) EXPECT_NEAR(g.values[i + 30 * (10 + 20 * 10)], 0.25 * i, 1e-12);
+  DenseGrid small = before;
+  EXPECT_THROW(blur_grid(small, {20, 0, 0}), Error);
+}
+
+}  // namespace
+}  // namespace ridges
+
+namespace ridges {
+namespace {
+
+// A noisy scan of the ellipsoid (voxels 0.15 apart, noise 3e-4 of a value whose gradient is
+// 0.7..2 at the surface): without confidence the noise gives about 30 times the true ridges;
+// what the default threshold keeps lies on the true max ridges (the z = 0 ellipse whole), with
+// the 4 umbilics and no other. The min ridges' phi slope is within the noise at this sampling
+// and most of them are hidden too. A clean scan keeps all 6 ridges: its noise is zero.
+ExtractionResult scan_ridges(const DenseGrid& g, double min_confidence, LoadedSource& source) {
+  const std::string path = ::testing::TempDir() + "ellipsoid_scan.raw";
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  EXPECT_TRUE(f);
+  if (!f) return {};
+  std::fwrite(g.values.data(), sizeof(double), g.values.size(), f);
+  std::fclose(f);
+  SourceSpec spec;
+  spec.path = path;
+  spec.iso = 0;
+  spec.raw.size = g.size;
+  spec.raw.type = "float64";
+  spec.raw.spacing = g.spacing;
+  spec.raw.origin = g.origin;
+  source = load_source(spec);
+  std::remove(path.c_str());
+  ExtractionOptions o;
+  o.noise = source.noise;
+  o.feature_scale = source.feature_scale;
+  o.slope_noise = source.slope_noise;
+  o.min_confidence = min_confidence;
+  ExtractionResult r = extract_ridges(source.surface, o);
+  for (Ridge& ridge : r.ridges)
+    for (Vec3& p : ridge.points) p = source.world_from_field.apply(p);
+  for (Umbilic& u : r.umbilics) u.position = source.world_from_field.apply(u.position);
+  return r;
+}
+
+TEST(VolumeNoise, ConfidenceKeepsTheTrueRidgesOfANoisyScan) {
+  const test::EllipsoidRidges truth(3, 2, 1);
+  LoadedSource source;
+  const test::EllipsoidMatch clean =
+      truth.match(scan_ridges(ellipsoid_volume(0.15, 0, 1), 0.5, source));
+  EXPECT_LT(source.noise, 1e-6);
+  EXPECT_EQ(clean.ridges, 6u);
+  EXPECT_GE(std::min(clean.length_on[0], clean.length_on[1]), 0.99);
+  EXPECT_EQ(clean.umbilics_near, 4u);
+
+  const DenseGrid noisy = ellipsoid_volume(0.15, 3e-4, 9);
+  const test::EllipsoidMatch every = truth.match(scan_ridges(noisy, 0, source));
+  EXPECT_GT(source.noise, 0);
+  EXPECT_GE(every.ridges, 150u);
+  const test::EllipsoidMatch kept = truth.match(scan_ridges(noisy, 0.5, source));
+  EXPECT_LE(kept.ridges, 15u);
+  EXPECT_GE(kept.length_on[0], 0.95);
+  EXPECT_GE(kept.covered[0], 0.6);
+  EXPECT_EQ(kept.umbilics_near, 4u);
+  EXPECT_EQ(kept.umbilics_spurious, 0u);
+}
+
+}  // namespace
+}  // namespace ridges
