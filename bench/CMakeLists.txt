@@ -10,3 +10,6 @@ target_link_libraries(bench_meshed_ellipsoid PRIVATE ridges_readers ridges_extra
 add_executable(bench_rotation_invariance rotation_invariance.cpp)
 target_include_directories(bench_rotation_invariance PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(bench_rotation_invariance PRIVATE ridges_run ridges_warnings)
+add_executable(bench_block_average block_average.cpp)
+target_include_directories(bench_block_average PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(bench_block_average PRIVATE ridges_run ridges_warnings)

@@ -14,6 +14,7 @@
 #include "ridges/extract/extract_ridges.hpp"
 #include "ridges/field/dense_grid.hpp"
 #include "ridges/readers/load_source.hpp"
+#include "ridges/readers/volume_files.hpp"
 #include "ridges/readers/volume_noise.hpp"
 #include "support/ellipsoid_ridges.hpp"
 
@@ -123,12 +124,6 @@ TEST(VolumeNoise, BlurKeepsLinesAndHonoursTheSpacing) {
   EXPECT_THROW(blur_grid(small, {20, 0, 0}), Error);
 }
 
-}  // namespace
-}  // namespace ridges
-
-namespace ridges {
-namespace {
-
 // A noisy scan of the ellipsoid (voxels 0.15 apart, noise 3e-4 of a value whose gradient is
 // 0.7..2 at the surface): without confidence the noise gives about 30 times the true ridges;
 // what the default threshold keeps lies on the true max ridges (the z = 0 ellipse whole), with
@@ -182,6 +177,25 @@ TEST(VolumeNoise, ConfidenceKeepsTheTrueRidgesOfANoisyScan) {
   EXPECT_GE(kept.covered[0], 0.6);
   EXPECT_EQ(kept.umbilics_near, 4u);
   EXPECT_EQ(kept.umbilics_spurious, 0u);
+}
+
+// A fog VDB of the same scan (the add-on's way in) measures the same noise as the raw file.
+TEST(VolumeNoise, FogVdbMeasuresTheSameNoiseAsTheRawFile) {
+  const DenseGrid noisy = ellipsoid_volume(0.15, 3e-4, 9);
+  LoadedSource raw;
+  scan_ridges(noisy, 0.5, raw);
+  VolumeData volume;
+  volume.grid = noisy;
+  const std::string path = ::testing::TempDir() + "ellipsoid_scan.vdb";
+  write_volume_vdb(volume, path, "density", false);
+  SourceSpec spec;
+  spec.path = path;
+  spec.iso = 0;
+  const LoadedSource vdb = load_source(spec);
+  std::remove(path.c_str());
+  EXPECT_NEAR(vdb.noise, raw.noise, 0.02 * raw.noise);
+  EXPECT_NEAR(vdb.slope_noise, raw.slope_noise, 0.02 * raw.slope_noise);
+  EXPECT_NEAR(vdb.feature_scale, raw.feature_scale, 1e-6 * raw.feature_scale);
 }
 
 }  // namespace

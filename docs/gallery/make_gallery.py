@@ -28,23 +28,19 @@ CASES = {
     "dodecahedron": ("Smooth dodecahedron: every ridge type and its umbilics (paper Fig. 6c)",
                      ["--polynomial", "x^6+y^6+z^6+20*(x^4*y^2+y^4*z^2+z^4*x^2)-1", "--box",
                       "-1.2", "1.2", "-1.2", "1.2", "-1.2", "1.2", "--view", "30", "30"], False),
-    "ct-head": ("CT head at bone level (isovalue 400), ridges longer than 3 % of the diagonal "
-                "(the scan's noise gives about 150,000 ridges in all)",
+    "ct-head": ("CT head at bone level (isovalue 400), defaults: ridges and umbilics under "
+                "confidence 0.5 against the scan's measured noise are hidden",
                 ["{data}/volumes/cranium_ct_int16_256x256x108.nhdr", "--iso", "400",
-                 "--min-length", "0.03", "--thickness", "0.0012", "--no-umbilics", "--view",
-                 "200", "10"], True),
-    "walnut": ("Walnut CT (isovalue 4000; the holder behind it), ridges longer than 3 % of the "
-               "diagonal", ["{data}/volumes/walnut.nhdr", "--iso", "4000", "--min-length",
-                            "0.03", "--thickness", "0.0012", "--no-umbilics", "--view", "215",
-                            "20"], True),
-    "camel": ("Camel mesh at 256 voxels (thin legs need them), ridges longer than 2 % of the "
-              "diagonal", ["{data}/meshes/camel.off", "--resolution", "256", "--up", "y",
-                           "--min-length", "0.02"], True),
-    "moai": ("Moai mesh, ridges longer than 1 % of the diagonal",
-             ["{data}/meshes/moai.off", "--up", "y", "--min-length", "0.01", "--view", "20",
-              "10"], True),
-    "screwdriver": ("Screwdriver mesh, ridges longer than 1 % of the diagonal",
-                    ["{data}/meshes/screwdriver.off", "--min-length", "0.01"], True),
+                 "--thickness", "0.0012", "--view", "200", "10"], True),
+    "walnut": ("Walnut CT (isovalue 4000; the holder behind it), defaults (confidence 0.5)",
+               ["{data}/volumes/walnut.nhdr", "--iso", "4000", "--thickness", "0.0012",
+                "--view", "215", "20"], True),
+    "camel": ("Camel mesh, defaults: the fitted field at the mesh's own feature scale keeps the "
+              "legs (paper Fig. 9)", ["{data}/meshes/camel.off", "--up", "y"], True),
+    "moai": ("Moai mesh, defaults (paper Fig. 9)",
+             ["{data}/meshes/moai.off", "--up", "y", "--view", "20", "10"], True),
+    "screwdriver": ("Screwdriver mesh, defaults (paper Fig. 9)",
+                    ["{data}/meshes/screwdriver.off"], True),
 }
 
 

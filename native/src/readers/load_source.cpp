@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <optional>
 
@@ -19,12 +18,6 @@
 namespace ridges {
 
 namespace {
-
-std::string short_number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", v);
-  return text;
-}
 
 // A density volume: interior above; without --iso, the middle of the value range.
 LoadedSource volume_source(VolumeData&& v, const SourceSpec& spec, const std::string& kind) {
@@ -55,17 +48,7 @@ LoadedSource volume_source(VolumeData&& v, const SourceSpec& spec, const std::st
   // The scan's own noise, measured in the voxels as read, for the confidence stage.
   const VolumeNoise noise =
       volume_noise(v.grid, *out.surface.field, out.surface.iso, spec.degree, blur);
-  // Volumes weigh their ridges at two sigma (the model's noise doubled): phi's zero crossings,
-  // umbilic cubics and k1 - k2 of pure noise have Rayleigh-distributed sizes, so at one sigma
-  // a ridge of noise averages confidence 0.5 and the default threshold would keep half of
-  // them; at two it averages 0.2 and 6 % of its points pass 0.5.
-  out.noise = 2 * noise.noise;
-  out.feature_scale = noise.feature_scale;
-  out.slope_noise = 2 * noise.slope_sigma;
-  if (noise.noise > 0)
-    out.notices.push_back("the voxels' noise is " + short_number(noise.voxel_sigma) +
-                          " (rms, near the isosurface, where |grad| is " +
-                          short_number(noise.gradient) + "): ridges are weighed against it");
+  weigh_by_noise(out, noise);
   return out;
 }
 

@@ -6,8 +6,10 @@
 #include <filesystem>
 #include <mutex>
 
+#include "memory_guard.hpp"
 #include "ridges/error.hpp"
 #include "ridges/readers/source_defaults.hpp"
+#include "ridges/readers/volume_noise.hpp"
 #include "vdb_field.hpp"
 #include "vdb_files.hpp"
 
@@ -68,6 +70,44 @@ std::vector<VdbGridInfo> list_vdb_grids(const std::string& path) {
   }
   return out;
 }
+
+namespace {
+
+// At most this many voxels are copied to measure a fog volume's noise (8 bytes each).
+constexpr double kMaxNoiseVoxels = 1 << 25;
+
+// A fog volume's noise (volume_noise.hpp), measured on a dense copy of its active box laid out
+// in the field's coordinates (voxel ijk at scale * ijk, as vdb_grid_source puts it).
+template <typename GridT>
+void weigh_vdb_noise(const GridT& grid, LoadedSource& out, int degree) {
+  const openvdb::CoordBBox box = grid.evalActiveVoxelBoundingBox();
+  const double count = static_cast<double>(box.dim().x()) * box.dim().y() * box.dim().z();
+  bool fits = !box.empty() && count <= kMaxNoiseVoxels;
+  try {
+    if (fits) check_memory(8 * count, "", "");
+  } catch (const Error&) {
+    fits = false;
+  }
+  if (!fits) {
+    out.notices.push_back("the volume is too large to measure its noise: confidence is 1");
+    return;
+  }
+  const openvdb::Vec3d voxel = grid.voxelSize();
+  DenseGrid dense;
+  dense.size = {box.dim().x(), box.dim().y(), box.dim().z()};
+  dense.spacing = {voxel.x(), voxel.y(), voxel.z()};
+  dense.origin = {voxel.x() * box.min().x(), voxel.y() * box.min().y(), voxel.z() * box.min().z()};
+  dense.values.resize(static_cast<std::size_t>(count));
+  typename GridT::ConstAccessor acc = grid.getConstAccessor();
+  std::size_t n = 0;
+  for (int k = box.min().z(); k <= box.max().z(); ++k)
+    for (int j = box.min().y(); j <= box.max().y(); ++j)
+      for (int i = box.min().x(); i <= box.max().x(); ++i)
+        dense.values[n++] = acc.getValue(openvdb::Coord(i, j, k));
+  weigh_by_noise(out, volume_noise(dense, *out.surface.field, out.surface.iso, degree));
+}
+
+}  // namespace
 
 LoadedSource load_vdb(const std::string& path, const SourceSpec& spec) {
   const std::vector<VdbGridInfo> grids = list_vdb_grids(path);
@@ -148,6 +188,11 @@ LoadedSource load_vdb(const std::string& path, const SourceSpec& spec) {
       out.notices.push_back("grid '" + chosen->name + "' is not a level set: isovalue " +
                             std::to_string(out.surface.iso) +
                             " (half its largest value) used; set it with --iso");
+    // A fog volume is data (a scan, a simulation): its noise weighs its ridges.
+    if (auto f = openvdb::gridPtrCast<openvdb::FloatGrid>(base))
+      weigh_vdb_noise(*f, out, spec.degree);
+    else if (auto d = openvdb::gridPtrCast<openvdb::DoubleGrid>(base))
+      weigh_vdb_noise(*d, out, spec.degree);
   }
   return out;
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -194,6 +195,19 @@ VolumeNoise volume_noise(const DenseGrid& grid, const BSplineField& field, doubl
   out.feature_scale = 2 * std::numbers::pi * out.curvature_sigma / out.third_sigma;
   out.noise = 2 * out.curvature_sigma * std::pow(out.feature_scale / (2 * std::numbers::pi), 2);
   return out;
+}
+
+void weigh_by_noise(LoadedSource& source, const VolumeNoise& noise) {
+  if (!(noise.noise > 0)) return;
+  source.noise = 2 * noise.noise;
+  source.feature_scale = noise.feature_scale;
+  source.slope_noise = 2 * noise.slope_sigma;
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "the voxels' noise is %.3g (rms, near the isosurface, where |grad| is %.3g): "
+                "ridges are weighed against it",
+                noise.voxel_sigma, noise.gradient);
+  source.notices.push_back(text);
 }
 
 Vec3 scale_blur(const Vec3& spacing, double feature_scale, int degree) {

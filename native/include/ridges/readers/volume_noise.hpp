@@ -7,6 +7,7 @@
 
 #include "ridges/field/bspline_field.hpp"
 #include "ridges/field/dense_grid.hpp"
+#include "ridges/readers/load_source.hpp"
 
 namespace ridges {
 
@@ -31,6 +32,12 @@ struct VolumeNoise {
 // deviations in voxels per axis) that smoothed them into the field's coefficients.
 VolumeNoise volume_noise(const DenseGrid& raw, const BSplineField& field, double iso, int degree,
                          const Vec3& blur = {0, 0, 0});
+
+// Sets the source's noise model from `noise`, at two sigma (phi's zero crossings, umbilic
+// cubics and k1 - k2 of pure noise have Rayleigh-distributed sizes: at one sigma a ridge of
+// noise would average confidence 0.5 and the default threshold keep half of them; at two it
+// averages 0.2 and 6 % of its points pass 0.5), with a notice saying what was measured.
+void weigh_by_noise(LoadedSource& source, const VolumeNoise& noise);
 
 // Per-axis standard deviations (voxels) of the Gaussian that, with the degree's B-spline kernel,
 // smooths at feature scale L: total sigma L / 2 pi (the mesh fit's cut-off), of which the
