@@ -6,7 +6,7 @@ packages=(
   build-essential cmake ninja-build pkg-config python3
   clang-format clang libclang-rt-14-dev
   libgtest-dev libgmock-dev googletest
-  libcli11-dev nlohmann-json3-dev libtbb-dev
+  libcli11-dev nlohmann-json3-dev libtbb-dev libeigen3-dev
   libopenvdb-dev libboost-iostreams-dev libassimp-dev libnifti2-dev libteem-dev zlib1g-dev
   blender python3-numpy xvfb xauth libgl1-mesa-dri libglx-mesa0 libegl-mesa0
 )

@@ -157,9 +157,9 @@ TEST(MeshFit, RotatedMeshedEllipsoidKeepsItsMaxRidgesAndUmbilics) {
   const test::EllipsoidRidges truth(3, 2, 1);
   truth.move_back(r, R, t);
   const test::EllipsoidMatch m = truth.match(r);
-  EXPECT_LE(m.ridges, 15u);
-  EXPECT_GE(m.length_on[0], 0.85);
-  EXPECT_GE(m.covered[0], 0.85);
+  EXPECT_LE(m.ridges, 12u);
+  EXPECT_GE(m.length_on[0], 0.9);
+  EXPECT_GE(m.covered[0], 0.9);
   EXPECT_EQ(m.umbilics_near, 4u);
   EXPECT_EQ(m.umbilics_spurious, 0u);
 }
@@ -187,6 +187,41 @@ TEST(MeshFit, MeshedSphereHasNoRidgesAndSaysSo) {
   EXPECT_TRUE(r.umbilics.empty()) << r.umbilics.size();
   ASSERT_FALSE(r.stats.notes.empty());
   EXPECT_NE(r.stats.notes.front().find("sphere"), std::string::npos) << r.stats.notes.front();
+}
+
+// The meshed ellipsoid's vertices alone, as a scanner's point cloud (no normals, no faces), in
+// a random frame: with --scale, the fitted field of the points (PCA normals, a solid from the
+// union of spheres as start) gives the closed-form max ridges and umbilics; it measures the
+// same noise as the mesh path does from the triangles. (The distance field of old had no surface at
+// all at its isovalue for this cloud.) Not yet as good as the mesh's fit: see README.
+TEST(PointFit, PointCloudOfTheEllipsoidGivesItsRidges) {
+  std::mt19937_64 rng(5);
+  const test::Rotation R = test::random_rotation(rng);
+  const Vec3 t{0.4, 0.1, -0.3};
+  const TriangleMesh mesh = test::meshed_ellipsoid(3, 2, 1, 50, R, t);
+  std::vector<Vec3> points;
+  for (std::size_t i = 0; i < mesh.xyz.size(); i += 3)
+    points.push_back({mesh.xyz[i], mesh.xyz[i + 1], mesh.xyz[i + 2]});
+  SourceSpec spec;
+  spec.scale = 1.5;  // the fit is used for a given scale only (points_field.cpp)
+  const LoadedSource src = points_to_surface(points, spec);
+  LoadedSource from_mesh;
+  extract_mesh(mesh, &from_mesh);
+  EXPECT_NEAR(src.noise, from_mesh.noise, 0.25 * from_mesh.noise);
+  ExtractionOptions o;
+  o.flat_curvature = src.flat_curvature;
+  o.noise = src.noise;
+  o.feature_scale = src.feature_scale;
+  o.min_confidence = 0.5;
+  ExtractionResult r = extract_ridges(src.surface, o);
+  const test::EllipsoidRidges truth(3, 2, 1);
+  truth.move_back(r, R, t);
+  const test::EllipsoidMatch m = truth.match(r);
+  EXPECT_LE(m.ridges, 20u);
+  EXPECT_GE(m.length_on[0], 0.7);
+  EXPECT_GE(m.covered[0], 0.85);
+  EXPECT_EQ(m.umbilics_near, 4u);
+  EXPECT_EQ(m.umbilics_spurious, 0u);
 }
 
 TriangleMesh cube_mesh() {

@@ -27,7 +27,8 @@ void SourceOptions::add_to(CLI::App& command) {
                      "units. Closed meshes: default from the mesh, at least 3 median edge "
                      "lengths, more where its vertices are noisy. NRRD, NIfTI and raw volumes: "
                      "default as given; a larger scale smooths the voxels first (Gaussian, "
-                     "per-axis spacing honoured)");
+                     "per-axis spacing honoured). Point clouds: a given scale fits a field to "
+                     "them (default: the distance field of spheres)");
   command.add_option("--resolution", resolution,
                      "Advanced: knots along a mesh's longest side (default: three per feature "
                      "scale; 128 voxels for point clouds and open meshes)");

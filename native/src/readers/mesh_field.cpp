@@ -125,18 +125,20 @@ double knot_spacing(double feature, double size) {
   return std::clamp(feature / 3, size / 320, size / 16);
 }
 
+double noise_feature_scale(double noise, double kappa) {
+  if (!(kappa > 0 && noise > 0)) return 0;
+  return 2 * std::numbers::pi * std::cbrt(0.5 * noise / (kNoiseShare * kappa * kappa));
+}
+
 MeshScales mesh_scales(const SourceSpec& spec, double size, double longest, const MeshMeasures& m) {
   MeshScales s;
   // The smallest feature that stands out of the mesh's noise: where noise of the measured
   // amplitude, smoothed at L, puts less than kNoiseShare of a typical third derivative
   // (curvature^2) into phi (the confidence model of confidence.hpp, inverted). Clean meshes
   // get a few edges (clamped_feature bounds it).
-  const double kappa = m.typical_curvature();
-  const double noise = mesh_noise(m, size);
-  double noise_scale = 0;
-  if (kappa > 0 && noise > 0)
-    noise_scale = 2 * std::numbers::pi * std::cbrt(0.5 * noise / (kNoiseShare * kappa * kappa));
-  noise_scale = std::min(noise_scale, kMaxEdgesPerFeature * m.median_edge);
+  const double noise_scale =
+      std::min(noise_feature_scale(mesh_noise(m, size), m.typical_curvature()),
+               kMaxEdgesPerFeature * m.median_edge);
   s.feature = spec.scale > 0
                   ? spec.scale
                   : clamped_feature(std::max(kEdgesPerFeature * m.median_edge, noise_scale), size);

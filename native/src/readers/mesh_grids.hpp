@@ -30,6 +30,10 @@ inline constexpr double kLostShare = 1e-3;
 inline constexpr double kDetailRatio = 3;
 // Voxels along the longest side of the distance fields of open meshes and point clouds.
 inline constexpr int kDistanceFieldResolution = 128;
+// The smallest feature that stands out of noise of this rms size on a surface of typical
+// curvature kappa: where that noise, smoothed at L, puts less than kNoiseShare of kappa^2 into
+// phi (confidence.hpp's model, inverted). 0 without noise or curvature.
+double noise_feature_scale(double noise, double kappa);
 // The fit's knot spacing for a feature scale: three knots per feature, within bounds.
 double knot_spacing(double feature, double size);
 struct MeshScales {

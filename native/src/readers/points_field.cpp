@@ -1,13 +1,17 @@
 #include <openvdb/openvdb.h>
+#include <openvdb/tools/LevelSetUtil.h>
 #include <openvdb/tools/ParticlesToLevelSet.h>
+#include <openvdb/tools/TopologyToLevelSet.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "distance_smoothing.hpp"
+#include "fitted_field.hpp"
 #include "memory_guard.hpp"
 #include "mesh_grids.hpp"
 #include "ridges/error.hpp"
+#include "ridges/fit/point_samples.hpp"
 #include "ridges/point_grid.hpp"
 #include "ridges/readers/source_defaults.hpp"
 #include "vdb_files.hpp"
@@ -99,9 +103,99 @@ MeshGrid points_level_set(const std::vector<Vec3>& pts, const SourceSpec& spec,
   return out;
 }
 
+namespace {
+
+// A closed cloud as a solid (interior below 0): the union of spheres around its points is a
+// shell, and its enclosed cavity the inside; topologyToLevelSet turns shell and cavity into one
+// blocky distance, the fit's start and band. Its zero set lies about a sphere radius outside
+// the points; the band reaches past them.
+openvdb::FloatGrid::Ptr solid_level_set(const std::vector<Vec3>& pts, double voxel, double radius,
+                                        int half_width, const RunControl& control) {
+  ParticleList list;
+  list.radius = radius;
+  for (const Vec3& p : pts) list.p.emplace_back(p.x, p.y, p.z);
+  openvdb::FloatGrid::Ptr shell =
+      openvdb::createLevelSet<openvdb::FloatGrid>(voxel, static_cast<float>(half_width));
+  {
+    VdbInterrupter stop(control, "points to distance field");
+    openvdb::tools::ParticlesToLevelSet<openvdb::FloatGrid> raster(*shell, &stop);
+    raster.rasterizeSpheres(list);
+    raster.finalize(true);
+  }
+  control.check();
+  if (shell->activeVoxelCount() == 0)
+    throw Error("the point cloud gave no surface (" + std::to_string(pts.size()) +
+                " points): too few or too sparse");
+  const openvdb::BoolGrid::Ptr solid = openvdb::tools::extractEnclosedRegion(*shell);
+  control.check();
+  openvdb::FloatGrid::Ptr out = openvdb::tools::topologyToLevelSet(*solid, half_width, 0);
+  out->setTransform(shell->transform().copy());
+  control.check();
+  return out;
+}
+
+}  // namespace
+
 LoadedSource points_to_surface(const std::vector<Vec3>& pts, const SourceSpec& spec,
                                const RunControl& control) {
-  return level_set_source(points_level_set(pts, spec, control), spec, SourceKind::Points);
+  // The fitted field only for a given feature scale: at a few spacings the fit cannot follow
+  // what a sparse cloud has finer than that (the kitten's ears, 5,210 points, melt into a blob
+  // that the distance field of spheres still shows), and knots finer than the points leave it
+  // underdetermined (--scale 0.02: 218,231 ridges). A resolution or smoothing asks for the
+  // distance field too.
+  if (spec.scale <= 0 || spec.resolution > 0 || spec.smoothing >= 0)
+    return level_set_source(points_level_set(pts, spec, control), spec, SourceKind::Points);
+  initialize_openvdb();
+  if (pts.size() < 4) throw Error("the point cloud has fewer than 4 points");
+  Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY}, centroid{0, 0, 0};
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (!is_finite(pts[i])) throw Error("point " + std::to_string(i) + " is not finite");
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], pts[i][a]);
+      hi[a] = std::max(hi[a], pts[i][a]);
+    }
+    centroid = centroid + pts[i];
+  }
+  const double longest = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+  if (!(longest > 0)) throw Error("all points coincide");
+  centroid = (1.0 / static_cast<double>(pts.size())) * centroid;
+  double size = 0;  // rotation invariant, as for meshes (mesh_grids.hpp)
+  for (const Vec3& p : pts) size = std::max(size, 2 * norm(p - centroid));
+  const double spacing = mean_spacing(pts, longest / std::cbrt(static_cast<double>(pts.size())));
+
+  PointSamples samples = sample_points(pts, 2.5 * spacing, control.part(0, 0.1));
+  if (samples.samples.size() < 4)
+    throw Error("the point cloud is too sparse: fewer than 4 points have 10 neighbours within " +
+                std::to_string(2.5 * spacing));
+  const double feature = spec.scale;
+  const double voxel = knot_spacing(feature, size);
+  // Spheres close the gaps between points; OpenVDB skips spheres under 1.5 voxels.
+  const double radius = std::max(2.0 * spacing, 1.6 * voxel);
+  const int half_width = spec.degree + 3 + static_cast<int>(std::ceil(radius / voxel));
+  const double shell_area = 2.0 * ((hi.x - lo.x) * (hi.y - lo.y) + (hi.y - lo.y) * (hi.z - lo.z) +
+                                   (hi.z - lo.z) * (hi.x - lo.x));
+  check_memory(narrow_band_bytes(shell_area, voxel, 2.0 * half_width),
+               "point cloud: at this feature scale the distance field", "use a larger --scale");
+  const openvdb::FloatGrid::Ptr solid =
+      solid_level_set(pts, voxel, radius, half_width, control.part(0.1, 0.3));
+  const FittedField fit =
+      fit_level_set(*solid, std::move(samples.samples), feature, spec.degree, control.part(0.3, 1));
+
+  LoadedSource out;
+  out.surface.field = fit.field;
+  out.surface.iso = spec.iso.value_or(0.0);
+  out.surface.interior = spec.interior.value_or(source_defaults(SourceKind::Points).interior);
+  out.kind = "points";
+  out.flat_curvature = source_defaults(SourceKind::Points).flat_curvature;
+  out.feature_scale = feature;
+  out.noise = std::min(samples.noise, kMaxNoise * size);
+  if (fit.report.lost_share > kLostShare)
+    out.notices.push_back(
+        std::to_string(100 * fit.report.lost_share) + " % of the points lie more than " +
+        std::to_string(SplineFitOptions{}.lost_fraction * feature) +
+        " from the field: parts thinner than about the feature scale " + std::to_string(feature) +
+        " are lost, or the cloud is open (without --scale: the distance field of spheres)");
+  return out;
 }
 
 }  // namespace ridges
