@@ -125,12 +125,8 @@ double kernel_gain(int degree, int d, double blur) {
   return sum / positions;
 }
 
-}  // namespace
-
-double voxel_noise(const DenseGrid& grid, double iso) {
-  for (int a = 0; a < 3; ++a)
-    if (grid.size[a] < 3) return 0;
-  const std::vector<Index3> voxels = surface_voxels(grid, iso);
+// voxel_noise over the given surface voxels.
+double noise_at(const DenseGrid& grid, const std::vector<Index3>& voxels) {
   if (voxels.empty()) return 0;
   static const QuadraticResidual R;
   std::vector<double> variance(voxels.size());
@@ -153,13 +149,23 @@ double voxel_noise(const DenseGrid& grid, double iso) {
   return std::sqrt(median(variance) / chi_median);
 }
 
+}  // namespace
+
+double voxel_noise(const DenseGrid& grid, double iso) {
+  for (int a = 0; a < 3; ++a)
+    if (grid.size[a] < 3) return 0;
+  return noise_at(grid, surface_voxels(grid, iso));
+}
+
 VolumeNoise volume_noise(const DenseGrid& grid, const BSplineField& field, double iso, int degree,
                          const Vec3& blur) {
   VolumeNoise out;
-  out.voxel_sigma = voxel_noise(grid, iso);
+  for (int a = 0; a < 3; ++a)
+    if (grid.size[a] < 3) return out;
+  const std::vector<Index3> voxels = surface_voxels(grid, iso);
+  out.voxel_sigma = noise_at(grid, voxels);
   if (!(out.voxel_sigma > 0)) return out;
   // |grad f| at voxel centres next to the isosurface (within half a voxel of it, to first order).
-  std::vector<Index3> voxels = surface_voxels(grid, iso);
   const std::size_t stride = std::max<std::size_t>(1, voxels.size() / 4000);
   std::vector<double> gradients;
   const Box domain = field.domain();
