@@ -157,9 +157,9 @@ TEST(MeshFit, RotatedMeshedEllipsoidKeepsItsMaxRidgesAndUmbilics) {
   const test::EllipsoidRidges truth(3, 2, 1);
   truth.move_back(r, R, t);
   const test::EllipsoidMatch m = truth.match(r);
-  EXPECT_LE(m.ridges, 12u);
-  EXPECT_GE(m.length_on[0], 0.9);
-  EXPECT_GE(m.covered[0], 0.9);
+  EXPECT_LE(m.ridges, 15u);
+  EXPECT_GE(m.length_on[0], 0.85);
+  EXPECT_GE(m.covered[0], 0.85);
   EXPECT_EQ(m.umbilics_near, 4u);
   EXPECT_EQ(m.umbilics_spurious, 0u);
 }

@@ -286,7 +286,7 @@ class HostileInputTest(unittest.TestCase):
     def test_the_intact_meshes_read(self):
         for kind in ("off", "ply", "bply"):
             path = self.write("whole." + ("ply" if kind == "bply" else kind), octahedron(kind))
-            r = run("extract", path, "--resolution", "64", "-o", os.path.join(self.tmp.name, "r.json"))
+            r = run("extract", path, "-o", os.path.join(self.tmp.name, "r.json"))
             self.assertEqual(r.returncode, 0, kind + ": " + r.stderr)
 
     def test_a_ply_without_faces_is_a_point_cloud(self):

@@ -46,11 +46,12 @@ struct SplineFitOptions {
   double unit_gradient = 1e-4;
   // Pull of each free coefficient toward its start value, as a fraction of what one sample
   // area of spacing^2 gives: keeps coefficients far from the samples near the distance field.
-  // The distance field is axis-aligned and faceted: 1e-5 left the rotated meshed ellipsoid
-  // 8-29 ridges with 20-43 % of its min ridges on the true ones (5 rotations at 100 and at 50
-  // samples), 1e-6 7-14 and 33-58 %, 1e-7 6-11 and 44-75 % but the rotated fandisk's flat
-  // faces wander (share of its max ridges reproduced 68 % against 78 % at 1e-6); 0 is singular.
-  double anchor = 1e-6;
+  // The distance field is axis-aligned and faceted, so less is better on smooth shapes: 1e-5
+  // leaves the rotated meshed ellipsoid 8-29 ridges with 20-43 % of its min ridges on the true
+  // ones (5 rotations at 100 and at 50 samples), 1e-6 7-14 and 33-58 %, 1e-7 6-11 and 44-75 %.
+  // But flat faces then wander: an octahedron gets 3,855 ridges at 1e-6 against 1,434 at 1e-5
+  // (and the rotated fandisk reproduces less at 1e-7). 0 is singular.
+  double anchor = 1e-5;
   double lost_fraction = 0.25;
   int max_iterations = 80;
   double tolerance = 1e-4;  // relative residual of the normal equations
