@@ -14,6 +14,7 @@
 #include "ridges/readers/file_type.hpp"
 #include "ridges/readers/volume_files.hpp"
 #include "ridges/run/extraction_run.hpp"
+#include "support/raw_volume.hpp"
 #include "support/ridge_agreement.hpp"
 
 using namespace ridges;
@@ -66,20 +67,9 @@ int main(int argc, char** argv) {
     // from both, so they stay comparable).
     const std::string raw = (std::filesystem::temp_directory_path() / "ridges_block.raw").string();
     const std::string full = (std::filesystem::temp_directory_path() / "ridges_full.raw").string();
-    auto write = [](const std::string& file, const DenseGrid& g, RunRequest& r) {
-      std::FILE* f = std::fopen(file.c_str(), "wb");
-      if (!f) throw Error("cannot write " + file);
-      std::fwrite(g.values.data(), sizeof(double), g.values.size(), f);
-      std::fclose(f);
-      r.spec.path = file;
-      r.spec.raw.size = g.size;
-      r.spec.raw.type = "float64";
-      r.spec.raw.spacing = g.spacing;
-      r.spec.raw.origin = g.origin;
-    };
     RunRequest a = request, b = request;
-    write(full, volume.grid, a);
-    write(raw, half, b);
+    test::write_raw_volume(volume.grid, full, a.spec);
+    test::write_raw_volume(half, raw, b.spec);
     const auto t0 = std::chrono::steady_clock::now();
     const RunResult ra = run_extraction(a);
     const auto t1 = std::chrono::steady_clock::now();
@@ -91,14 +81,14 @@ int main(int argc, char** argv) {
                       volume.grid.spacing.y * (volume.grid.size[1] - 1),
                       volume.grid.spacing.z * (volume.grid.size[2] - 1)};
     const test::RidgeAgreement m = test::agreement(ra.result, rb.result, 0.005 * norm(extent));
-    std::printf("%-10s %8s %8s %8s %7s %7s %7s %7s %7s %7s\n", "", "ridges", "umbilics",
-                "scale", "max a", "max b", "min a", "min b", "s", "half s");
+    std::printf("%-10s %8s %8s %8s %7s %7s %7s %7s %7s %7s\n", "", "ridges", "umbilics", "scale",
+                "max a", "max b", "min a", "min b", "s", "half s");
     std::printf("%-10s %8zu %8zu %8.3g\n", "full", ra.result.ridges.size(),
                 ra.result.umbilics.size(), ra.options.feature_scale);
     std::printf("%-10s %8zu %8zu %8.3g %6.1f%% %6.1f%% %6.1f%% %6.1f%% %7.1f %7.1f\n", "half",
                 rb.result.ridges.size(), rb.result.umbilics.size(), rb.options.feature_scale,
-                100 * m.share[0][0], 100 * m.share[0][1], 100 * m.share[1][0],
-                100 * m.share[1][1], std::chrono::duration<double>(t1 - t0).count(),
+                100 * m.share[0][0], 100 * m.share[0][1], 100 * m.share[1][0], 100 * m.share[1][1],
+                std::chrono::duration<double>(t1 - t0).count(),
                 std::chrono::duration<double>(t2 - t1).count());
   } catch (const Error& e) {
     std::fprintf(stderr, "bench_block_average: %s\n", e.what());

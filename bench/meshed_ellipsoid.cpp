@@ -10,6 +10,7 @@
 
 #include "ridges/extract/extract_ridges.hpp"
 #include "ridges/readers/mesh_source.hpp"
+#include "ridges/run/extraction_run.hpp"
 #include "support/ellipsoid_ridges.hpp"
 #include "support/meshed_surfaces.hpp"
 
@@ -65,11 +66,8 @@ int main(int argc, char** argv) {
   const LoadedSource src = mesh_to_surface(mesh, spec);
   const auto t1 = std::chrono::steady_clock::now();
   ExtractionOptions o;
-  o.flat_curvature = src.flat_curvature;
-  o.noise = src.noise;
-  o.feature_scale = src.feature_scale;
   if (const char* e = std::getenv("MIN_CONFIDENCE")) o.min_confidence = std::atof(e);
-  ExtractionResult r = extract_ridges(src.surface, o);
+  ExtractionResult r = extract_ridges(src.surface, options_for_source(o, src));
   const auto t2 = std::chrono::steady_clock::now();
   const test::EllipsoidRidges truth(3, 2, 1);
   truth.move_back(r, R, t);

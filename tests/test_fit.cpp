@@ -12,6 +12,7 @@
 #include "ridges/fit/mesh_measures.hpp"
 #include "ridges/fit/spline_fit.hpp"
 #include "ridges/readers/mesh_source.hpp"
+#include "ridges/run/extraction_run.hpp"
 #include "support/ellipsoid_ridges.hpp"
 #include "support/meshed_surfaces.hpp"
 
@@ -111,11 +112,8 @@ ExtractionResult extract_mesh(const TriangleMesh& mesh, LoadedSource* out = null
                               double min_confidence = 0.5 /* the CLI's default */) {
   const LoadedSource src = mesh_to_surface(mesh, SourceSpec{});
   ExtractionOptions o;
-  o.flat_curvature = src.flat_curvature;
-  o.noise = src.noise;
-  o.feature_scale = src.feature_scale;
   o.min_confidence = min_confidence;
-  ExtractionResult r = extract_ridges(src.surface, o);
+  ExtractionResult r = extract_ridges(src.surface, options_for_source(o, src));
   if (out) *out = src;
   return r;
 }
@@ -209,11 +207,8 @@ TEST(PointFit, PointCloudOfTheEllipsoidGivesItsRidges) {
   extract_mesh(mesh, &from_mesh);
   EXPECT_NEAR(src.noise, from_mesh.noise, 0.25 * from_mesh.noise);
   ExtractionOptions o;
-  o.flat_curvature = src.flat_curvature;
-  o.noise = src.noise;
-  o.feature_scale = src.feature_scale;
   o.min_confidence = 0.5;
-  ExtractionResult r = extract_ridges(src.surface, o);
+  ExtractionResult r = extract_ridges(src.surface, options_for_source(o, src));
   const test::EllipsoidRidges truth(3, 2, 1);
   truth.move_back(r, R, t);
   const test::EllipsoidMatch m = truth.match(r);

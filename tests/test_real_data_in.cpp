@@ -21,6 +21,7 @@
 #include "ridges/readers/mesh_source.hpp"
 #include "ridges/readers/vdb_source.hpp"
 #include "ridges/readers/volume_files.hpp"
+#include "ridges/run/extraction_run.hpp"
 #include "ridges/run/placement.hpp"
 
 namespace ridges {
@@ -251,11 +252,8 @@ TEST(MeshSource, FinelyMeshedEllipsoidGivesFourUmbilicsNearTheClosedForm) {
 TEST(MeshSource, FacetsLeaveNoRidges) {
   const LoadedSource src = mesh_to_surface(ellipsoid_mesh(4), SourceSpec{});
   ExtractionOptions o;
-  o.flat_curvature = src.flat_curvature;
-  o.noise = src.noise;
-  o.feature_scale = src.feature_scale;
   o.min_confidence = 0.5;
-  ExtractionResult r = extract_ridges(src.surface, o);
+  ExtractionResult r = extract_ridges(src.surface, options_for_source(o, src));
   EXPECT_LE(r.ridges.size(), 10u);
   expect_ellipsoid_umbilics(r, 0.075);
 }

@@ -16,7 +16,10 @@
 #include "ridges/readers/load_source.hpp"
 #include "ridges/readers/volume_files.hpp"
 #include "ridges/readers/volume_noise.hpp"
+#include "ridges/run/extraction_run.hpp"
+#include "ridges/run/placement.hpp"
 #include "support/ellipsoid_ridges.hpp"
+#include "support/raw_volume.hpp"
 
 namespace ridges {
 namespace {
@@ -131,29 +134,15 @@ TEST(VolumeNoise, BlurKeepsLinesAndHonoursTheSpacing) {
 // and most of them are hidden too. A clean scan keeps all 6 ridges: its noise is zero.
 ExtractionResult scan_ridges(const DenseGrid& g, double min_confidence, LoadedSource& source) {
   const std::string path = ::testing::TempDir() + "ellipsoid_scan.raw";
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  EXPECT_TRUE(f);
-  if (!f) return {};
-  std::fwrite(g.values.data(), sizeof(double), g.values.size(), f);
-  std::fclose(f);
   SourceSpec spec;
-  spec.path = path;
   spec.iso = 0;
-  spec.raw.size = g.size;
-  spec.raw.type = "float64";
-  spec.raw.spacing = g.spacing;
-  spec.raw.origin = g.origin;
+  test::write_raw_volume(g, path, spec);
   source = load_source(spec);
   std::remove(path.c_str());
   ExtractionOptions o;
-  o.noise = source.noise;
-  o.feature_scale = source.feature_scale;
-  o.slope_noise = source.slope_noise;
   o.min_confidence = min_confidence;
-  ExtractionResult r = extract_ridges(source.surface, o);
-  for (Ridge& ridge : r.ridges)
-    for (Vec3& p : ridge.points) p = source.world_from_field.apply(p);
-  for (Umbilic& u : r.umbilics) u.position = source.world_from_field.apply(u.position);
+  ExtractionResult r = extract_ridges(source.surface, options_for_source(o, source));
+  to_world(r, nullptr, source.world_from_field, std::nullopt);
   return r;
 }
 

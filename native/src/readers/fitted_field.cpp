@@ -3,7 +3,10 @@
 #include <openvdb/tools/Interpolation.h>
 #include <tbb/parallel_for.h>
 
+#include <cstdio>
+
 #include "memory_guard.hpp"
+#include "mesh_grids.hpp"
 #include "ridges/error.hpp"
 #include "ridges/field/dense_grid.hpp"
 #include "ridges/fit/band_coefficients.hpp"
@@ -65,6 +68,35 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
       std::make_shared<BandCoefficients>(grid.size, std::move(grid.values), grid.free);
   out.field = std::make_shared<BSplineField>(
       make_uniform_field(coefficients, {h, h, h}, grid.origin, degree));
+  return out;
+}
+
+namespace {
+
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", v);
+  return text;
+}
+
+}  // namespace
+
+LoadedSource fitted_source(const FittedField& fit, const SourceSpec& spec, SourceKind kind,
+                           double feature_scale, double noise, const std::string& lost,
+                           const std::string& remedy) {
+  LoadedSource out;
+  out.surface.field = fit.field;
+  out.surface.iso = spec.iso.value_or(0.0);
+  out.surface.interior = spec.interior.value_or(source_defaults(kind).interior);
+  out.kind = kind == SourceKind::Mesh ? "mesh" : "points";
+  out.flat_curvature = source_defaults(kind).flat_curvature;
+  out.feature_scale = feature_scale;
+  out.noise = noise;
+  if (fit.report.lost_share > kLostShare)
+    out.notices.push_back(number(100 * fit.report.lost_share) + " % of " + lost + " more than " +
+                          number(SplineFitOptions{}.lost_fraction * feature_scale) +
+                          " from the field: parts thinner than about the feature scale " +
+                          number(feature_scale) + " are lost (" + remedy + ")");
   return out;
 }
 

@@ -9,6 +9,7 @@
 
 #include "ridges/fit/spline_fit.hpp"
 #include "ridges/readers/load_source.hpp"
+#include "ridges/readers/source_defaults.hpp"
 #include "ridges/run_control.hpp"
 
 namespace ridges {
@@ -24,5 +25,12 @@ struct FittedField {
 // point up the level set's gradient. ridges::Cancelled through `control`.
 FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSample> samples,
                           double feature_scale, int degree, const RunControl& control);
+
+// A fitted field as a source of `kind` (Mesh or Points): iso and interior from the spec or the
+// kind's defaults, the feature scale and noise it was made for, and a notice when the fit lost
+// parts. `lost` says what lies far from the field ("the mesh lies"), `remedy` what to do.
+LoadedSource fitted_source(const FittedField& fit, const SourceSpec& spec, SourceKind kind,
+                           double feature_scale, double noise, const std::string& lost,
+                           const std::string& remedy);
 
 }  // namespace ridges

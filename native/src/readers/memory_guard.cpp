@@ -34,11 +34,22 @@ double narrow_band_bytes(double area, double voxel, double band_voxels) {
   return 48.0 * area / (voxel * voxel) * band_voxels * 1.3;
 }
 
+namespace {
+
+double usable_memory_bytes() {
+  return 0.8 * physical_memory_bytes();
+}
+
+}  // namespace
+
+bool fits_in_memory(double bytes) {
+  return bytes <= usable_memory_bytes();
+}
+
 void check_memory(double bytes, const std::string& what, const std::string& remedy) {
-  const double available = 0.8 * physical_memory_bytes();
-  if (bytes > available)
+  if (!fits_in_memory(bytes))
     throw Error(what + " needs about " + gigabytes(bytes) + ", more than this machine has (" +
-                gigabytes(available) + " usable); " + remedy);
+                gigabytes(usable_memory_bytes()) + " usable); " + remedy);
 }
 
 }  // namespace ridges

@@ -5,8 +5,12 @@
 
 namespace ridges {
 
-// Throws ridges::Error when `bytes` exceeds 80 % of the machine's memory; `what` names the
-// input, `remedy` the option to lower.
+// Whether `bytes` fit in 80 % of the machine's memory (for optional work that is skipped
+// rather than refused).
+bool fits_in_memory(double bytes);
+
+// Throws ridges::Error unless fits_in_memory(bytes); `what` names the input, `remedy` the
+// option to lower.
 void check_memory(double bytes, const std::string& what, const std::string& remedy);
 
 // A count read from a file, as text for a message: it may be far beyond any integer type (a

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <numbers>
 
@@ -28,10 +27,6 @@ struct CheckedMesh {
   std::vector<openvdb::Vec3s> points;
   std::vector<openvdb::Vec3I> triangles;  // degenerate ones dropped
   double area = 0, longest = 0, median_edge = 0;
-  // Twice the largest distance of a vertex from the vertices' centroid: the model's size for
-  // every choice the field makes, because it does not change when the mesh is rotated (the
-  // bounding box's longest side changes by up to sqrt 3, and with it the scale and the ridges).
-  double size = 0;
   bool closed_manifold = true;
   std::size_t degenerate = 0;
 };
@@ -82,11 +77,6 @@ CheckedMesh check_mesh(const TriangleMesh& mesh, const RunControl& control) {
   for (const auto& [e, count] : edges) out.closed_manifold &= count == 2;
   out.longest = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
   if (!(out.longest > 0)) throw Error("the mesh is flat in every direction");
-  Vec3 centroid{0, 0, 0};
-  for (const openvdb::Vec3s& p : out.points) centroid = centroid + Vec3{p.x(), p.y(), p.z()};
-  centroid = (1.0 / static_cast<double>(nv)) * centroid;
-  for (const openvdb::Vec3s& p : out.points)
-    out.size = std::max(out.size, 2 * norm(Vec3{p.x(), p.y(), p.z()} - centroid));
   std::vector<double> lengths;
   lengths.reserve(edges.size());
   for (const auto& [e, count] : edges)
@@ -96,13 +86,16 @@ CheckedMesh check_mesh(const TriangleMesh& mesh, const RunControl& control) {
   return out;
 }
 
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", v);
-  return text;
-}
-
 }  // namespace
+
+double model_size(const std::vector<Vec3>& points) {
+  Vec3 centroid{0, 0, 0};
+  for (const Vec3& p : points) centroid = centroid + p;
+  centroid = (1.0 / static_cast<double>(points.size())) * centroid;
+  double size = 0;
+  for (const Vec3& p : points) size = std::max(size, 2 * norm(p - centroid));
+  return size;
+}
 
 double mesh_noise(const MeshMeasures& m, double size) {
   // A polyhedron of a few faces (a cube) has corners, not noise.
@@ -258,39 +251,29 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
   for (std::size_t f = 0; f < triangles.size(); ++f)
     for (int k = 0; k < 3; ++k) triangles[f][k] = static_cast<std::int32_t>(m.triangles[f][k]);
   const MeshMeasures measures = measure_mesh(vertices, triangles);
-  const double noise = mesh_noise(measures, m.size);
+  const double size = model_size(vertices);
+  const double noise = mesh_noise(measures, size);
 
   // Closed: the exact distance's narrow band, refitted to the mesh (fitted_field.hpp). Where the
   // noise-driven scale loses parts (thin legs, fingers) or detail (the fit strays from the mesh
   // by more than its noise), the scale is halved, down to a few edges.
-  MeshScales scales = mesh_scales(spec, m.size, m.longest, measures);
+  MeshScales scales = mesh_scales(spec, size, m.longest, measures);
   FittedField fit = fit_mesh(m, vertices, triangles, scales, spec, control.part(0, 0.5));
-  const MeshScales finest = finest_scales(m.size, measures);
+  const MeshScales finest = finest_scales(size, measures);
   for (double part = 0.5; spec.scale <= 0 && spec.resolution <= 0 &&
                           finest.feature < scales.feature &&
                           (fit.report.lost_share > kLostShare ||
                            fit.report.rms_offset > kDetailRatio * std::max(noise, 1e-300));) {
     // Half the scale each time, down to a few edges (each fit costs about 4x the last).
     scales.feature = std::max(0.5 * scales.feature, finest.feature);
-    scales.voxel = knot_spacing(scales.feature, m.size);
+    scales.voxel = knot_spacing(scales.feature, size);
     const double next = part + 0.5 * (1 - part);
     fit = fit_mesh(m, vertices, triangles, scales, spec, control.part(part, next));
     part = next;
   }
 
-  LoadedSource out;
-  out.surface.field = fit.field;
-  out.surface.iso = spec.iso.value_or(0.0);
-  out.surface.interior = spec.interior.value_or(source_defaults(SourceKind::Mesh).interior);
-  out.kind = "mesh";
-  out.flat_curvature = source_defaults(SourceKind::Mesh).flat_curvature;
-  out.feature_scale = scales.feature;
-  out.noise = noise;
-  if (fit.report.lost_share > kLostShare)
-    out.notices.push_back(number(100 * fit.report.lost_share) + " % of the mesh lies more than " +
-                          number(SplineFitOptions{}.lost_fraction * scales.feature) +
-                          " from the field: parts thinner than about the feature scale " +
-                          number(scales.feature) + " are lost (a smaller --scale keeps them)");
+  LoadedSource out = fitted_source(fit, spec, SourceKind::Mesh, scales.feature, noise,
+                                   "the mesh lies", "a smaller --scale keeps them");
   if (m.degenerate)
     out.notices.push_back(std::to_string(m.degenerate) + " degenerate triangles were ignored");
   return out;

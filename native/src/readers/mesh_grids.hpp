@@ -16,6 +16,11 @@ struct MeshGrid {
   std::vector<std::string> notices;
 };
 
+// Twice the largest distance of a point from the points' centroid: the model's size for every
+// choice a fitted field makes, because it does not change when the input is rotated (the
+// bounding box's longest side changes by up to sqrt 3, and with it the scale and the ridges).
+double model_size(const std::vector<Vec3>& points);
+
 // The feature scale and the knot spacing of a mesh's field (SourceSpec::scale, ::resolution;
 // 0 chooses from the mesh). `size` is the model's rotation-invariant size (twice the largest
 // distance of a vertex from the centroid), `longest` its bounding box's longest side (what

@@ -55,50 +55,77 @@ double mean_spacing(const std::vector<Vec3>& pts, double cell) {
   return count ? sum / count : cell;
 }
 
+// A cloud checked once for both of its fields: every point finite, at least 4, not all at one
+// place; its box and mean point spacing.
+struct CheckedCloud {
+  Vec3 lo, hi;
+  double longest = 0, spacing = 0;
+  // The area of the box's faces: an upper bound on the surface a narrow band must cover.
+  double shell_area() const {
+    return 2.0 * ((hi.x - lo.x) * (hi.y - lo.y) + (hi.y - lo.y) * (hi.z - lo.z) +
+                  (hi.z - lo.z) * (hi.x - lo.x));
+  }
+};
+
+CheckedCloud check_cloud(const std::vector<Vec3>& pts) {
+  if (pts.size() < 4) throw Error("the point cloud has fewer than 4 points");
+  CheckedCloud c;
+  c.lo = {INFINITY, INFINITY, INFINITY};
+  c.hi = {-INFINITY, -INFINITY, -INFINITY};
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (!is_finite(pts[i])) throw Error("point " + std::to_string(i) + " is not finite");
+    for (int a = 0; a < 3; ++a) {
+      c.lo[a] = std::min(c.lo[a], pts[i][a]);
+      c.hi[a] = std::max(c.hi[a], pts[i][a]);
+    }
+  }
+  c.longest = std::max({c.hi.x - c.lo.x, c.hi.y - c.lo.y, c.hi.z - c.lo.z});
+  if (!(c.longest > 0)) throw Error("all points coincide");
+  c.spacing = mean_spacing(pts, c.longest / std::cbrt(static_cast<double>(pts.size())));
+  return c;
+}
+
+// The level set of the union of spheres of `radius` around the points (radius at least 1.5
+// voxels, or OpenVDB skips the particle).
+openvdb::FloatGrid::Ptr sphere_union(const std::vector<Vec3>& pts, double voxel, double radius,
+                                     float half_width, const RunControl& control) {
+  ParticleList list;
+  list.radius = radius;
+  for (const Vec3& p : pts) list.p.emplace_back(p.x, p.y, p.z);
+  openvdb::FloatGrid::Ptr grid = openvdb::createLevelSet<openvdb::FloatGrid>(voxel, half_width);
+  {
+    VdbInterrupter stop(control, "points to distance field");
+    openvdb::tools::ParticlesToLevelSet<openvdb::FloatGrid> raster(*grid, &stop);
+    raster.rasterizeSpheres(list);
+    raster.finalize(true);
+  }
+  control.check();  // the rasterizer returns early when interrupted
+  if (grid->activeVoxelCount() == 0)
+    throw Error("the point cloud gave no surface (" + std::to_string(pts.size()) +
+                " points): too few or too sparse");
+  return grid;
+}
+
 }  // namespace
 
 MeshGrid points_level_set(const std::vector<Vec3>& pts, const SourceSpec& spec,
                           const RunControl& control) {
   initialize_openvdb();
-  if (pts.size() < 4) throw Error("the point cloud has fewer than 4 points");
-  Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    if (!is_finite(pts[i])) throw Error("point " + std::to_string(i) + " is not finite");
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], pts[i][a]);
-      hi[a] = std::max(hi[a], pts[i][a]);
-    }
-  }
-  const double longest = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
-  if (!(longest > 0)) throw Error("all points coincide");
-  const double spacing = mean_spacing(pts, longest / std::cbrt(static_cast<double>(pts.size())));
-  // Spheres of twice the point spacing close the gaps between samples; the voxel must be at
-  // most radius / 1.5 or OpenVDB skips the particle.
-  ParticleList list;
-  list.radius = 2.0 * spacing;
+  const CheckedCloud cloud = check_cloud(pts);
+  // Spheres of twice the point spacing close the gaps between samples.
+  const double radius = 2.0 * cloud.spacing;
   const double voxel =
-      std::min(longest / (spec.resolution > 0 ? spec.resolution : kDistanceFieldResolution),
-               list.radius / 1.6);
+      std::min(cloud.longest / (spec.resolution > 0 ? spec.resolution : kDistanceFieldResolution),
+               radius / 1.6);
   const float half_width = static_cast<float>(spec.degree + 3);
-  const double shell_area = 2.0 * ((hi.x - lo.x) * (hi.y - lo.y) + (hi.y - lo.y) * (hi.z - lo.z) +
-                                   (hi.z - lo.z) * (hi.x - lo.x));
-  check_memory(narrow_band_bytes(shell_area, voxel, 2 * half_width),
+  check_memory(narrow_band_bytes(cloud.shell_area(), voxel, 2 * half_width),
                "point cloud: at this resolution the distance field", "lower --resolution");
-  for (const Vec3& p : pts) list.p.emplace_back(p.x, p.y, p.z);
-  openvdb::FloatGrid::Ptr grid = openvdb::createLevelSet<openvdb::FloatGrid>(voxel, half_width);
-  VdbInterrupter stop(control, "points to distance field");
-  openvdb::tools::ParticlesToLevelSet<openvdb::FloatGrid> raster(*grid, &stop);
-  raster.rasterizeSpheres(list);
-  raster.finalize(true);
-  control.check();  // the rasterizer returns early when interrupted
-  if (grid->activeVoxelCount() == 0)
-    throw Error("the point cloud gave no surface (" + std::to_string(pts.size()) +
-                " points): too few or too sparse");
+  openvdb::FloatGrid::Ptr grid = sphere_union(pts, voxel, radius, half_width, control);
   smooth_distance(*grid, smoothing_passes(spec, SourceKind::Points), 1, control);
   MeshGrid out;
   out.grid = grid;
   out.iso = 0.0;
-  out.notices.push_back("point cloud: union of spheres of radius " + std::to_string(list.radius) +
+  out.notices.push_back("point cloud: union of spheres of radius " + std::to_string(radius) +
                         " (twice the mean point spacing)");
   return out;
 }
@@ -111,21 +138,8 @@ namespace {
 // the points; the band reaches past them.
 openvdb::FloatGrid::Ptr solid_level_set(const std::vector<Vec3>& pts, double voxel, double radius,
                                         int half_width, const RunControl& control) {
-  ParticleList list;
-  list.radius = radius;
-  for (const Vec3& p : pts) list.p.emplace_back(p.x, p.y, p.z);
-  openvdb::FloatGrid::Ptr shell =
-      openvdb::createLevelSet<openvdb::FloatGrid>(voxel, static_cast<float>(half_width));
-  {
-    VdbInterrupter stop(control, "points to distance field");
-    openvdb::tools::ParticlesToLevelSet<openvdb::FloatGrid> raster(*shell, &stop);
-    raster.rasterizeSpheres(list);
-    raster.finalize(true);
-  }
-  control.check();
-  if (shell->activeVoxelCount() == 0)
-    throw Error("the point cloud gave no surface (" + std::to_string(pts.size()) +
-                " points): too few or too sparse");
+  const openvdb::FloatGrid::Ptr shell =
+      sphere_union(pts, voxel, radius, static_cast<float>(half_width), control);
   const openvdb::BoolGrid::Ptr solid = openvdb::tools::extractEnclosedRegion(*shell);
   control.check();
   openvdb::FloatGrid::Ptr out = openvdb::tools::topologyToLevelSet(*solid, half_width, 0);
@@ -146,22 +160,9 @@ LoadedSource points_to_surface(const std::vector<Vec3>& pts, const SourceSpec& s
   if (spec.scale <= 0 || spec.resolution > 0 || spec.smoothing >= 0)
     return level_set_source(points_level_set(pts, spec, control), spec, SourceKind::Points);
   initialize_openvdb();
-  if (pts.size() < 4) throw Error("the point cloud has fewer than 4 points");
-  Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY}, centroid{0, 0, 0};
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    if (!is_finite(pts[i])) throw Error("point " + std::to_string(i) + " is not finite");
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], pts[i][a]);
-      hi[a] = std::max(hi[a], pts[i][a]);
-    }
-    centroid = centroid + pts[i];
-  }
-  const double longest = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
-  if (!(longest > 0)) throw Error("all points coincide");
-  centroid = (1.0 / static_cast<double>(pts.size())) * centroid;
-  double size = 0;  // rotation invariant, as for meshes (mesh_grids.hpp)
-  for (const Vec3& p : pts) size = std::max(size, 2 * norm(p - centroid));
-  const double spacing = mean_spacing(pts, longest / std::cbrt(static_cast<double>(pts.size())));
+  const CheckedCloud cloud = check_cloud(pts);
+  const double spacing = cloud.spacing;
+  const double size = model_size(pts);
 
   PointSamples samples = sample_points(pts, 2.5 * spacing, control.part(0, 0.1));
   if (samples.samples.size() < 4)
@@ -172,30 +173,16 @@ LoadedSource points_to_surface(const std::vector<Vec3>& pts, const SourceSpec& s
   // Spheres close the gaps between points; OpenVDB skips spheres under 1.5 voxels.
   const double radius = std::max(2.0 * spacing, 1.6 * voxel);
   const int half_width = spec.degree + 3 + static_cast<int>(std::ceil(radius / voxel));
-  const double shell_area = 2.0 * ((hi.x - lo.x) * (hi.y - lo.y) + (hi.y - lo.y) * (hi.z - lo.z) +
-                                   (hi.z - lo.z) * (hi.x - lo.x));
-  check_memory(narrow_band_bytes(shell_area, voxel, 2.0 * half_width),
+  check_memory(narrow_band_bytes(cloud.shell_area(), voxel, 2.0 * half_width),
                "point cloud: at this feature scale the distance field", "use a larger --scale");
   const openvdb::FloatGrid::Ptr solid =
       solid_level_set(pts, voxel, radius, half_width, control.part(0.1, 0.3));
   const FittedField fit =
       fit_level_set(*solid, std::move(samples.samples), feature, spec.degree, control.part(0.3, 1));
 
-  LoadedSource out;
-  out.surface.field = fit.field;
-  out.surface.iso = spec.iso.value_or(0.0);
-  out.surface.interior = spec.interior.value_or(source_defaults(SourceKind::Points).interior);
-  out.kind = "points";
-  out.flat_curvature = source_defaults(SourceKind::Points).flat_curvature;
-  out.feature_scale = feature;
-  out.noise = std::min(samples.noise, kMaxNoise * size);
-  if (fit.report.lost_share > kLostShare)
-    out.notices.push_back(
-        std::to_string(100 * fit.report.lost_share) + " % of the points lie more than " +
-        std::to_string(SplineFitOptions{}.lost_fraction * feature) +
-        " from the field: parts thinner than about the feature scale " + std::to_string(feature) +
-        " are lost, or the cloud is open (without --scale: the distance field of spheres)");
-  return out;
+  return fitted_source(fit, spec, SourceKind::Points, feature,
+                       std::min(samples.noise, kMaxNoise * size), "the points lie",
+                       "or the cloud is open; without --scale: the distance field of spheres");
 }
 
 }  // namespace ridges

@@ -82,13 +82,7 @@ template <typename GridT>
 void weigh_vdb_noise(const GridT& grid, LoadedSource& out, int degree) {
   const openvdb::CoordBBox box = grid.evalActiveVoxelBoundingBox();
   const double count = static_cast<double>(box.dim().x()) * box.dim().y() * box.dim().z();
-  bool fits = !box.empty() && count <= kMaxNoiseVoxels;
-  try {
-    if (fits) check_memory(8 * count, "", "");
-  } catch (const Error&) {
-    fits = false;
-  }
-  if (!fits) {
+  if (box.empty() || count > kMaxNoiseVoxels || !fits_in_memory(8 * count)) {
     out.notices.push_back("the volume is too large to measure its noise: confidence is 1");
     return;
   }

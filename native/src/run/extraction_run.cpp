@@ -44,6 +44,14 @@ void validate_run_request(const RunRequest& request) {
   if (request.placement) validate_placement(*request.placement);
 }
 
+ExtractionOptions options_for_source(ExtractionOptions base, const LoadedSource& source) {
+  base.flat_curvature = source.flat_curvature;
+  base.noise = source.noise;
+  base.feature_scale = source.feature_scale;
+  base.slope_noise = source.slope_noise;
+  return base;
+}
+
 RunResult run_extraction(const RunRequest& request, const RunControl& control) {
   validate_run_request(request);
   // Loading and meshing take a share of the progress bar; extraction takes the rest.
@@ -68,11 +76,8 @@ RunResult run_extraction(const RunRequest& request, const RunControl& control) {
   limit.reset();
 
   RunResult run;
-  run.options = request.options;
-  run.options.flat_curvature = request.flat_curvature.value_or(source.flat_curvature);
-  run.options.noise = source.noise;
-  run.options.feature_scale = source.feature_scale;
-  run.options.slope_noise = source.slope_noise;
+  run.options = options_for_source(request.options, source);
+  if (request.flat_curvature) run.options.flat_curvature = *request.flat_curvature;
   run.result = extract_ridges(source.surface, run.options, control.part(load_end, extract_end));
   if (request.surface_mesh) {
     control.report("surface mesh", extract_end);

@@ -51,6 +51,10 @@ struct RunResult {
 // when a job starts, so bad settings are refused before a thread exists.
 void validate_run_request(const RunRequest& request);
 
+// `base` with what the loaded source knows of itself: its noise model for the confidence stage
+// (noise, feature scale, slope noise) and its suggested flatness.
+ExtractionOptions options_for_source(ExtractionOptions base, const LoadedSource& source);
+
 // Throws ridges::Error for bad input and ridges::Cancelled through `control`, whose progress
 // runs over loading (0..0.1), extraction and the optional isosurface (the last 0.1).
 RunResult run_extraction(const RunRequest& request, const RunControl& control = {});
