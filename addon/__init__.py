@@ -5,8 +5,9 @@ This is the add-on package. It must import with relative imports only, so that i
 the legacy add-on ``ridges`` (Blender 3.4) and as the extension ``bl_ext.<repo>.ridges`` (4.2+).
 
 Layout: native_library (finding libridges.so), bindings (ctypes job API), result (numpy result,
-filters), styles (colours), sources (Blender object -> job), scene_result (curves in the scene),
-properties, operators, ui. Nothing touches the library until an extraction starts, so the
+filters, per-type meshes), styles (colours), sources (Blender object -> job), lift (how far
+ridge points rise above the shown mesh), node_groups (Geometry Nodes that filter and draw),
+scene_result (the result in the scene), preferences, properties, operators, ui. Nothing touches the library until an extraction starts, so the
 add-on enables even when the library is missing and then says why it cannot extract.
 """
 
@@ -20,7 +21,7 @@ bl_info = {
     "category": "Mesh",
 }
 
-_modules = ("properties", "operators", "ui")
+_modules = ("preferences", "properties", "operators", "ui")
 
 
 def register():

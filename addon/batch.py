@@ -248,8 +248,8 @@ def run(argv):
     extract_seconds = time.perf_counter() - t0
     name = "polynomial" if args.polynomial else os.path.basename(args.input)
     collection = scene_result.source_collection(name)
-    result = scene_result.result_of(collection)
-    if result.ridge_count == 0 and len(result.umbilic_position) == 0:
+    result = scene_result.result_of(collection) if collection is not None else None
+    if result is None or (result.ridge_count == 0 and len(result.umbilic_position) == 0):
         raise BatchError("nothing extracted: the surface has no ridges and no umbilics")
     surface_material = bpy.data.materials.get("Ridges surface")
     if surface_material is not None:

@@ -5,7 +5,8 @@ as it was: the result is added only once the job has finished."""
 import bpy
 from bpy.props import FloatVectorProperty, StringProperty
 
-from . import bindings, native_library, scene_result, sources
+from . import bindings, native_library, preferences, scene_result, sources
+from .result import unnormalised
 
 POLL_SECONDS = 0.1
 
@@ -16,7 +17,7 @@ running = {}
 def _add_result(context, started, result):
     s = context.scene.ridges
     return scene_result.build(context.scene, started.source_name, result, s.filters(),
-                              s.thickness, s.show_umbilics)
+                              s.thickness, s.show_umbilics, started.source_object())
 
 
 def _summary(result):
@@ -30,17 +31,19 @@ class RIDGES_OT_extract(bpy.types.Operator):
     bl_label = "Extract Ridges"
     bl_options = {"REGISTER", "UNDO"}
 
-    # Sources other than the active object, for scripts and batch renders (not saved).
+    # Sources other than the active object, for scripts and batch renders (not saved, not in
+    # the Adjust Last Operation panel).
     filepath: StringProperty(
-        name="File", subtype="FILE_PATH", options={"SKIP_SAVE"},
+        name="File", subtype="FILE_PATH", options={"SKIP_SAVE", "HIDDEN"},
         description="Extract from this file (mesh, VDB, NRRD, NIfTI, points) instead of the "
                     "active object")
     polynomial: StringProperty(
-        name="Polynomial", options={"SKIP_SAVE"},
+        name="Polynomial", options={"SKIP_SAVE", "HIDDEN"},
         description="Extract from polynomial(x, y, z) = iso on `box` instead of the active object")
     box: FloatVectorProperty(name="Box", size=6, default=(-1, 1, -1, 1, -1, 1),
-                             options={"SKIP_SAVE"}, description="xmin xmax ymin ymax zmin zmax")
-    json_path: StringProperty(name="JSON", subtype="FILE_PATH", options={"SKIP_SAVE"},
+                             options={"SKIP_SAVE", "HIDDEN"},
+                             description="xmin xmax ymin ymax zmin zmax")
+    json_path: StringProperty(name="JSON", subtype="FILE_PATH", options={"SKIP_SAVE", "HIDDEN"},
                               description="Also write the result as JSON to this file")
 
     _started = None
@@ -49,6 +52,7 @@ class RIDGES_OT_extract(bpy.types.Operator):
     def _start(self, context):
         try:
             settings = context.scene.ridges
+            preferences.apply_defaults(settings)
             if self.filepath or self.polynomial:
                 self._started = sources.start_external(settings, self.filepath, self.polynomial,
                                                        tuple(self.box))
@@ -72,11 +76,20 @@ class RIDGES_OT_extract(bpy.types.Operator):
                 self.report({"ERROR"}, f"Ridges: {job.error()}")
                 return {"CANCELLED"}
             result = job.fetch()
+            if started.size != 1.0:
+                result = unnormalised(result, started.size, started.centre)
             if self.json_path:
                 job.write_json(bpy.path.abspath(self.json_path))
-            _add_result(context, started, result)
             for notice in result.notices:
                 self.report({"INFO"}, "Ridges: " + notice)
+            if result.ridge_count == 0 and len(result.umbilic_position) == 0:
+                # Nothing to show: a message and no empty objects; an earlier result of the
+                # source goes (it is not what these settings give).
+                scene_result.remove(started.source_name)
+                why = f" ({result.notices[-1]})" if result.notices else ""
+                self.report({"WARNING"}, f"Ridges: no ridges and no umbilics found{why}")
+                return {"FINISHED"}
+            _add_result(context, started, result)
             self.report({"INFO"}, _summary(result))
             return {"FINISHED"}
         except Exception as e:  # never let an exception escape into Blender

@@ -6,7 +6,7 @@ import math
 import bpy
 from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, StringProperty
 
-from . import styles
+from . import preferences, styles
 from .result import RIDGE_TYPES, Filters
 
 
@@ -81,30 +81,33 @@ class RidgesSettings(bpy.types.PropertyGroup):
         name="Smoothing", default=-1, **_limits("smoothing", True),
         description="Meshes: Gaussian passes on the distance field against facet creases "
                     "(-1: automatic, one pass; 0: none)")
-    threads: IntProperty(name="Threads", default=0, soft_max=64, **_limits("threads", True),
-                         description="Worker threads (0: all cores)")
     surface_mesh: BoolProperty(name="Isosurface", default=False,
                                description="Also add the surface the ridges lie on as a mesh")
     # -- display (live) -----------------------------------------------------------------------
-    min_length: FloatProperty(name="Min Length", default=0.0, min=0.0, max=10.0, precision=4,
-                              step=0.1, update=_redraw,
-                              description="Hide ridges shorter than this fraction of the "
-                                          "domain diagonal")
+    min_length: FloatProperty(
+        name="Min Length", default=0.0, min=0.0, max=10.0, soft_max=0.25, precision=3,
+        step=0.5, update=_redraw, subtype="FACTOR",
+        description="Hide ridges shorter than this fraction of the model's size (the diagonal "
+                    "of its bounding box): 0.05 keeps the ridges longer than a twentieth of it")
+    # Scripts and batch renders only (their ranges depend on the model: DESIGN.md section 6).
     min_strength: FloatProperty(name="Min Strength", default=0.0, min=0.0, update=_redraw,
                                 description="Hide ridges whose integral of |k| is below this")
     min_sharpness: FloatProperty(name="Min Sharpness", default=0.0, min=0.0, update=_redraw,
                                  description="Hide ridges whose sharpness (scale-free) is below "
                                              "this")
     min_confidence: FloatProperty(
-        name="Min Confidence", default=0.5, min=0.0, max=1.0, update=_redraw,
+        name="Min Confidence", default=0.5, min=0.0, max=1.0, update=_redraw, subtype="FACTOR",
         description="Hide ridges and umbilics that stand out of the sampling's noise less than "
-                    "this (0: show everything; exact surfaces have confidence 1)")
+                    "this: 0.5 hides what noise at the feature scale could make, 0 shows "
+                    "everything (exact surfaces have confidence 1)")
     thickness: FloatProperty(name="Thickness", default=styles.DEFAULT_THICKNESS, min=0.0,
                              max=0.05, precision=4, step=0.01, update=_redraw,
                              description="Curve radius as a fraction of the domain diagonal "
                                          "(crests are drawn thicker)")
     show_umbilics: BoolProperty(name="Umbilics", default=True, update=_show_umbilics,
                                 description="Show the umbilic markers")
+    # Set once the add-on preferences' display defaults were copied into this scene.
+    defaults_applied: BoolProperty(default=False, options={"HIDDEN"})
     show_max_crest: _type_toggle("max-crest")
     show_max_elliptic: _type_toggle("max-elliptic")
     show_max_hyperbolic: _type_toggle("max-hyperbolic")
@@ -126,7 +129,7 @@ class RidgesSettings(bpy.types.PropertyGroup):
             resolution=self.resolution,
             tolerance=self.tolerance,
             flat_curvature=self.flat_curvature if self.use_flat_curvature else None,
-            threads=self.threads,
+            threads=preferences.threads(),
             smoothing=self.smoothing,
             surface_mesh=1 if self.surface_mesh else 0,
         )

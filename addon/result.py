@@ -106,3 +106,66 @@ def typed_polylines(result, filters=Filters()):
         if name in out:
             out[name].append(np.arange(s, e))
     return out
+
+
+@dataclass
+class TypedMesh:
+    """One ridge type as a mesh of edges: `index` into result.points per vertex (a point shared
+    by two runs appears in both), `edges` (E, 2) into those vertices, and the per-point
+    attributes the Geometry Nodes filters and shaders read."""
+    index: np.ndarray
+    edges: np.ndarray
+    attributes: dict
+
+
+def point_attributes(result, index):
+    """{name: (values, kind)} for the result points `index`: kind is "FLOAT" or "INT". Ridge
+    values (curvature, length, strength, ...) are repeated on each point of the ridge; length
+    is a fraction of the model size (result.diagonal), like the Min Length filter."""
+    counts = np.diff(result.offsets)
+    ridge = np.repeat(np.arange(result.ridge_count), counts)[index]
+    out = {
+        "k1": (result.k1[index], "FLOAT"),
+        "k2": (result.k2[index], "FLOAT"),
+        "curvature": (result.curvature[ridge], "INT"),  # 0 max (k1), 1 min (k2)
+        "class": (result.point_class[index], "INT"),    # 0 crest, 1 elliptic, 2 hyperbolic
+        "ridge_id": (ridge, "INT"),
+        "length": (result.length[ridge] / result.diagonal, "FLOAT"),
+        "strength": (result.strength[ridge], "FLOAT"),
+        "sharpness": (result.sharpness[ridge], "FLOAT"),
+    }
+    ones = np.ones(len(index))
+    out["confidence"] = (ones if result.confidence is None else result.confidence[index], "FLOAT")
+    out["ridge_confidence"] = (ones if result.ridge_confidence is None
+                               else result.ridge_confidence[ridge], "FLOAT")
+    return out
+
+
+def typed_meshes(result):
+    """{ridge type: TypedMesh} of every ridge (nothing filtered: the filters run in Blender)."""
+    out = {}
+    for kind, runs in typed_polylines(result).items():
+        if runs:
+            index = np.concatenate(runs)
+            sizes = np.array([len(r) for r in runs])
+            starts = np.concatenate([[0], np.cumsum(sizes)[:-1]])
+            # Edges join consecutive vertices of a run, not the last of one to the next's first.
+            first = np.concatenate([np.arange(s, s + n - 1) for s, n in zip(starts, sizes)])
+            edges = np.stack([first, first + 1], axis=1)
+        else:
+            index, edges = np.zeros(0, np.int64), np.zeros((0, 2), np.int64)
+        out[kind] = TypedMesh(index, edges, point_attributes(result, index))
+    return out
+
+
+def unnormalised(result, size, centre):
+    """The result of a model that was sent as (world - centre) / size, back in world units:
+    lengths times size, curvatures over it; strength (the integral of |k| along a ridge),
+    sharpness and confidence have no unit."""
+    from dataclasses import replace
+    centre = np.asarray(centre, np.float64)
+    return replace(
+        result, points=result.points * size + centre, k1=result.k1 / size, k2=result.k2 / size,
+        length=result.length * size, umbilic_position=result.umbilic_position * size + centre,
+        umbilic_k=result.umbilic_k / size, diagonal=result.diagonal * size,
+        surface_vertices=(result.surface_vertices * size + centre).astype(np.float32))

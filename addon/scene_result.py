@@ -1,19 +1,23 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""A result in the scene: one collection per source object holding one curve object per ridge
-type, an umbilics object and optionally the isosurface. The full result stays in memory, so the
-filters and the thickness redraw the curves without extracting again."""
-import bmesh
+"""A result in the scene: one collection per source object holding one object per ridge type, an
+umbilics object and optionally the isosurface, all parented to the source. Each ridge object is
+a mesh of edges whose points carry the result's attributes; a Geometry Nodes modifier
+(node_groups) filters, lifts and tubes them, so the result and its filters live in the .blend:
+saved, undone and reopened like any mesh."""
 import bpy
 import numpy as np
 
-from . import styles
-from .result import RIDGE_TYPES, Filters, kept_umbilics, typed_polylines
+from . import node_groups, styles
+from .lift import surface_lift
+from .result import RIDGE_TYPES, Filters, typed_meshes
 
 SOURCE_KEY = "ridges_source"  # collection property: the source object's name
 TYPE_KEY = "ridge_type"       # object property: one of RIDGE_TYPES, "umbilics" or "surface"
+DIAGONAL_KEY = "ridges_diagonal"  # collection property: the model size lengths refer to
+LIFT_REACH = 0.05  # ridge points farther than this (of the model size) from a shown mesh stay
 
-# Collection name -> RidgeResult, for live redraws. Not saved with the .blend file: after
-# reloading, the curves stay as they were until the source is extracted again.
+# Collection name -> RidgeResult of this session's extractions, for scripts (batch renders);
+# nothing shown depends on it.
 _results = {}
 
 
@@ -52,36 +56,39 @@ def material(name):
     return m, True
 
 
-def _fill_curve(curve, points4, polylines):
-    curve.splines.clear()
-    for idx in polylines:
-        spline = curve.splines.new("POLY")
-        spline.points.add(len(idx) - 1)
-        spline.points.foreach_set("co", points4[idx].ravel())
+def _fill_points(mesh, positions, edges=None, attributes=None):
+    """Vertices (and edges) with point attributes, from numpy arrays."""
+    mesh.clear_geometry()
+    mesh.vertices.add(len(positions))
+    mesh.vertices.foreach_set("co", np.asarray(positions, np.float32).ravel())
+    if edges is not None and len(edges):
+        mesh.edges.add(len(edges))
+        mesh.edges.foreach_set("vertices", np.asarray(edges, np.int32).ravel())
+    for name, (values, kind) in (attributes or {}).items():
+        attribute = mesh.attributes.new(name, kind, "POINT")
+        key = "vector" if kind == "FLOAT_VECTOR" else "value"
+        dtype = np.int32 if kind == "INT" else np.float32
+        attribute.data.foreach_set(key, np.asarray(values, dtype).ravel())
+    mesh.update()
 
 
 def redraw(collection, filters, thickness):
-    """Refills the curves of one result collection from its stored result."""
-    result = result_of(collection)
-    if result is None:
+    """Sets the filters and the thickness on one result's Geometry Nodes inputs and shows the
+    ridge types asked for. Needs only what the .blend holds (it works after reopening)."""
+    diagonal = collection.get(DIAGONAL_KEY)
+    if diagonal is None:
         return False
-    shown = typed_polylines(result, filters)
-    points4 = np.hstack([result.points, np.ones((len(result.points), 1))]).astype(np.float32)
     for obj in collection.objects:
         kind = obj.get(TYPE_KEY)
         if kind in RIDGE_TYPES:
-            _fill_curve(obj.data, points4, shown.get(kind, []))
-            obj.data.bevel_depth = thickness * result.diagonal * styles.thickness_factor(kind)
+            node_groups.set_inputs(
+                obj, Radius=thickness * diagonal * styles.thickness_factor(kind),
+                Min_Confidence=filters.min_confidence, Min_Length=filters.min_length,
+                Min_Strength=filters.min_strength, Min_Sharpness=filters.min_sharpness)
+            obj.hide_viewport = obj.hide_render = kind not in filters.types
         elif kind == "umbilics":
-            _fill_umbilics(obj.data, result.umbilic_position[kept_umbilics(result, filters)])
+            node_groups.set_inputs(obj, Min_Confidence=filters.min_confidence)
     return True
-
-
-def _fill_umbilics(mesh, positions):
-    mesh.clear_geometry()
-    mesh.vertices.add(len(positions))
-    mesh.vertices.foreach_set("co", positions.astype(np.float32).ravel())
-    mesh.update()
 
 
 def result_collections():
@@ -100,31 +107,13 @@ def show_umbilics(visible):
                 obj.hide_viewport = obj.hide_render = not visible
 
 
-def _umbilic_marker(name, radius, created):
-    mesh = _new(bpy.data.meshes, name, created)
-    bm = bmesh.new()
-    bmesh.ops.create_icosphere(bm, subdivisions=2, **{_icosphere_size_key(): radius})
-    bm.to_mesh(mesh)
-    bm.free()
-    for poly in mesh.polygons:
-        poly.use_smooth = True
-    return _new(bpy.data.objects, name, created, mesh)
-
-
-def _icosphere_size_key():
-    # Blender 3.0 renamed bmesh.ops.create_icosphere's `diameter` to `radius`.
-    return "radius" if bpy.app.version >= (3, 0, 0) else "diameter"
-
-
 def _remove_collection(collection):
     _results.pop(collection.name, None)
     for obj in list(collection.objects):
         data = obj.data
         bpy.data.objects.remove(obj)
         if data is not None and data.users == 0:
-            if isinstance(data, bpy.types.Curve):
-                bpy.data.curves.remove(data)
-            elif isinstance(data, bpy.types.Mesh):
+            if isinstance(data, bpy.types.Mesh):
                 bpy.data.meshes.remove(data)
     bpy.data.collections.remove(collection)
 
@@ -150,55 +139,78 @@ def _delete(created):
         try:
             if isinstance(block, bpy.types.Object):
                 bpy.data.objects.remove(block)
-            elif isinstance(block, bpy.types.Curve):
-                bpy.data.curves.remove(block)
             elif isinstance(block, bpy.types.Mesh):
                 bpy.data.meshes.remove(block)
             elif isinstance(block, bpy.types.Material):
                 bpy.data.materials.remove(block)
+            elif isinstance(block, bpy.types.NodeTree):
+                bpy.data.node_groups.remove(block)
             elif isinstance(block, bpy.types.Collection):
                 bpy.data.collections.remove(block)
         except ReferenceError:
             pass
 
 
+def _covers(result, source):
+    """The world meshes that may hide the ridges: the source object's evaluated mesh and the
+    isosurface."""
+    covers = []
+    if source is not None and source.type == "MESH":
+        from .sources import mesh_arrays
+        vertices, triangles = mesh_arrays(source, bpy.context.evaluated_depsgraph_get())
+        m = np.array([list(row) for row in source.matrix_world])
+        covers.append((vertices @ m[:3, :3].T + m[:3, 3], triangles))
+    if len(result.surface_vertices):
+        covers.append((result.surface_vertices, result.surface_triangles))
+    return covers
+
+
 def build(scene, source_name, result, filters=Filters(), thickness=styles.DEFAULT_THICKNESS,
-          show_umbilics=True):
-    """Adds the result as a new collection in `scene`, replacing the source's previous one.
-    Either everything is added or, on any error, nothing is (and the old result stays)."""
+          show_umbilics=True, source=None):
+    """Adds the result as a new collection in `scene`, replacing the source's previous one, its
+    objects parented to `source` (the Blender object it came from, if any). Either everything
+    is added or, on any error, nothing is (and the old result stays)."""
     created = []
     collection = None
     try:
         collection = _new(bpy.data.collections, "Ridges " + source_name, created)
         collection[SOURCE_KEY] = source_name
-        for kind in RIDGE_TYPES:
-            curve = _new(bpy.data.curves, f"{source_name} {kind}", created, "CURVE")
-            curve.dimensions = "3D"
-            curve.bevel_resolution = 2
-            curve.use_fill_caps = True
+        collection[DIAGONAL_KEY] = result.diagonal
+        lift, direction = surface_lift(result.points, _covers(result, source),
+                                       LIFT_REACH * result.diagonal)
+        ridges_group = node_groups.group("ridges", created)
+        for kind, typed in typed_meshes(result).items():
+            mesh = _new(bpy.data.meshes, f"{source_name} {kind}", created)
+            attributes = dict(typed.attributes, lift=(lift[typed.index], "FLOAT"),
+                              lift_direction=(direction[typed.index], "FLOAT_VECTOR"))
+            _fill_points(mesh, result.points[typed.index], typed.edges, attributes)
+            obj = _new(bpy.data.objects, f"{source_name} {kind}", created, mesh)
+            obj[TYPE_KEY] = kind
             mat, new = material(kind)
             if new:
                 created.append(mat)
-            curve.materials.append(mat)
-            obj = _new(bpy.data.objects, f"{source_name} {kind}", created, curve)
-            obj[TYPE_KEY] = kind
+            node_groups.attach(obj, ridges_group)
+            node_groups.set_inputs(obj, Material=mat)
             collection.objects.link(obj)
 
-        # Umbilics: one vertex each, a small sphere instanced on every vertex.
+        # Umbilics: one vertex each, a small sphere on every vertex by Geometry Nodes.
         mesh = _new(bpy.data.meshes, f"{source_name} umbilics", created)
+        u = result.umbilic_position
+        confidence = (np.ones(len(u)) if result.umbilic_confidence is None
+                      else result.umbilic_confidence)
+        _fill_points(mesh, u, attributes={"confidence": (confidence, "FLOAT"),
+                                          "kind": (result.umbilic_kind, "INT"),
+                                          "index": (result.umbilic_index, "FLOAT")})
         umbilics = _new(bpy.data.objects, f"{source_name} umbilics", created, mesh)
         umbilics[TYPE_KEY] = "umbilics"
-        umbilics.instance_type = "VERTS"
         umbilics.hide_viewport = umbilics.hide_render = not show_umbilics
-        collection.objects.link(umbilics)
-        marker = _umbilic_marker(f"{source_name} umbilic marker",
-                                 styles.UMBILIC_RADIUS * result.diagonal, created)
         mat, new = material("umbilics")
         if new:
             created.append(mat)
-        marker.data.materials.append(mat)
-        marker.parent = umbilics
-        collection.objects.link(marker)
+        node_groups.attach(umbilics, node_groups.group("umbilics", created))
+        node_groups.set_inputs(umbilics, Material=mat,
+                               Radius=styles.UMBILIC_RADIUS * result.diagonal)
+        collection.objects.link(umbilics)
 
         if len(result.surface_vertices):
             surf = _new(bpy.data.meshes, f"{source_name} isosurface", created)
@@ -221,6 +233,13 @@ def build(scene, source_name, result, filters=Filters(), thickness=styles.DEFAUL
             obj[TYPE_KEY] = "surface"
             collection.objects.link(obj)
 
+        if source is not None:
+            # Points are in world coordinates: the inverse keeps them in place (a zero scale
+            # has no inverse; inverted_safe leaves such a parent's children where they are).
+            inverse = source.matrix_world.inverted_safe()
+            for obj in collection.objects:
+                obj.parent = source
+                obj.matrix_parent_inverse = inverse
         _results[collection.name] = result
         redraw(collection, filters, thickness)
     except BaseException:

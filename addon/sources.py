@@ -18,6 +18,13 @@ class StartedJob:
     job: Job
     source_name: str
     temporary_file: str = ""
+    from_object: bool = False  # source_name is a Blender object's (the result's parent)
+    # The model was sent as (world - centre) / size (result.unnormalised undoes it).
+    size: float = 1.0
+    centre: tuple = (0.0, 0.0, 0.0)
+
+    def source_object(self):
+        return bpy.data.objects.get(self.source_name) if self.from_object else None
 
     def cleanup(self):
         if self.temporary_file and os.path.exists(self.temporary_file):
@@ -43,6 +50,25 @@ def mesh_arrays(obj, depsgraph):
 
 def matrix_rows(matrix):
     return np.array([list(row) for row in matrix], dtype=np.float64)
+
+
+# Models whose size (world bounding-box diagonal) is outside this range are sent scaled to
+# size 1: the library's voxel grids refuse voxels below about 1e-8 (an object of 0.2 mm failed),
+# and far from 1 its absolute floors lose their meaning.
+NORMAL_SIZES = (1e-2, 1e5)
+
+
+def normalising(vertices, world):
+    """(size, centre) to send the model as (world - centre) / size; (1, 0) when its size is
+    ordinary."""
+    if len(vertices) == 0:
+        return 1.0, (0.0, 0.0, 0.0)
+    w = vertices.astype(np.float64) @ world[:3, :3].T + world[:3, 3]
+    lo, hi = w.min(0), w.max(0)
+    size = float(np.linalg.norm(hi - lo))
+    if not np.isfinite(size) or size == 0 or NORMAL_SIZES[0] <= size <= NORMAL_SIZES[1]:
+        return 1.0, (0.0, 0.0, 0.0)
+    return size, tuple((lo + hi) / 2)
 
 
 def volume_file(volume):
@@ -108,8 +134,15 @@ def start(context, obj, settings):
         vertices, triangles = mesh_arrays(obj, context.evaluated_depsgraph_get())
         if len(triangles) == 0:
             raise RidgesError(f"mesh '{obj.name}' has no faces")
-        job = Job.start_mesh(vertices, triangles, matrix_rows(obj.matrix_world), params)
-        return StartedJob(job, obj.name)
+        world = matrix_rows(obj.matrix_world)
+        size, centre = normalising(vertices, world)
+        if size != 1.0:
+            world = np.diag([1 / size] * 3 + [1.0]) @ world
+            world[:3, 3] -= np.asarray(centre) / size
+            if params.scale > 0:
+                params.scale /= size
+        job = Job.start_mesh(vertices, triangles, world, params)
+        return StartedJob(job, obj.name, from_object=True, size=size, centre=centre)
     if obj.type == "VOLUME":
         volume = obj.data
         path, temporary = volume_file(volume)
@@ -121,5 +154,5 @@ def start(context, obj, settings):
             if temporary:
                 os.remove(temporary)
             raise
-        return StartedJob(job, obj.name, temporary)
+        return StartedJob(job, obj.name, temporary, from_object=True)
     raise RidgesError(f"'{obj.name}' is a {obj.type.lower()} object: select a mesh or a volume")

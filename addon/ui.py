@@ -22,16 +22,17 @@ class RIDGES_PT_extract(SidebarPanel, bpy.types.Panel):
         layout = self.layout
         s = context.scene.ridges
         obj = context.active_object
+        # Labels inside the fields (no split): they stay readable at the sidebar's default width.
         col = layout.column()
-        col.use_property_split = True
-        col.prop(s, "curvatures")
+        col.label(text="Ridges of:")
+        col.row().prop(s, "curvatures", expand=True)
         if obj is not None and obj.type == "VOLUME":
             col.prop(s, "grid")
-            row = col.row(heading="Isovalue")
+            row = col.row()
             row.prop(s, "use_iso", text="")
             sub = row.row()
             sub.active = s.use_iso
-            sub.prop(s, "iso", text="")
+            sub.prop(s, "iso")
         else:
             col.prop(s, "scale")
         col.prop(s, "surface_mesh")
@@ -51,12 +52,9 @@ class RIDGES_PT_display(SidebarPanel, bpy.types.Panel):
         layout = self.layout
         s = context.scene.ridges
         col = layout.column()
-        col.use_property_split = True
-        col.prop(s, "thickness")
         col.prop(s, "min_confidence")
         col.prop(s, "min_length")
-        col.prop(s, "min_strength")
-        col.prop(s, "min_sharpness")
+        col.prop(s, "thickness")
         grid = layout.grid_flow(columns=2, even_columns=True)
         for curvature in ("max", "min"):
             box = grid.column(align=True)
@@ -74,20 +72,32 @@ class RIDGES_PT_advanced(SidebarPanel, bpy.types.Panel):
     def draw(self, context):
         s = context.scene.ridges
         col = self.layout.column()
-        col.use_property_split = True
         col.prop(s, "tolerance")
-        row = col.row(heading="Flat Curvature")
+        row = col.row()
         row.prop(s, "use_flat_curvature", text="")
         sub = row.row()
         sub.active = s.use_flat_curvature
-        sub.prop(s, "flat_curvature", text="")
+        sub.prop(s, "flat_curvature")
         col.prop(s, "resolution")
         col.prop(s, "smoothing")
-        col.prop(s, "threads")
+        col.label(text="Threads: Preferences > Add-ons > Ridges")
+
+
+def object_menu(self, context):
+    """Object > Extract Ridges (so F3 search finds the operator too)."""
+    self.layout.separator()
+    self.layout.operator("ridges.extract", icon="IPO_EASE_IN_OUT")
 
 
 classes = (RIDGES_PT_extract, RIDGES_PT_display, RIDGES_PT_advanced)
+_register, _unregister = bpy.utils.register_classes_factory(classes)
 
 
-# Blender's own helper registers them in order and unregisters them in reverse.
-register, unregister = bpy.utils.register_classes_factory(classes)
+def register():
+    _register()
+    bpy.types.VIEW3D_MT_object.append(object_menu)
+
+
+def unregister():
+    bpy.types.VIEW3D_MT_object.remove(object_menu)
+    _unregister()

@@ -66,9 +66,62 @@ def ellipsoid_object(name="Ellipsoid"):
     return obj
 
 
+def evaluated_vertices(obj):
+    """Vertex positions of the evaluated object (what the viewport draws)."""
+    return evaluated_attributes(obj, ())["position"]
+
+
+def evaluated_attributes(obj, names):
+    """{name: array} of point attributes of the evaluated object, plus "position"."""
+    e = obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
+    mesh = e.to_mesh()
+    try:
+        out = {}
+        co = np.empty(3 * len(mesh.vertices))
+        mesh.vertices.foreach_get("co", co)
+        out["position"] = co.reshape(-1, 3)
+        for name in names:
+            a = mesh.attributes[name]
+            values = np.empty(len(a.data), np.float32 if a.data_type == "FLOAT" else np.int32)
+            a.data.foreach_get("value", values)
+            out[name] = values
+        return out
+    finally:
+        e.to_mesh_clear()
+
+
+def keep_facing(mesh, towards):
+    """Deletes the ridge points whose surface normal (the lift direction) faces away."""
+    n = len(mesh.vertices)
+    if n == 0:
+        return
+    d = np.empty(3 * n, np.float32)
+    mesh.attributes["lift_direction"].data.foreach_get("vector", d)
+    away = d.reshape(-1, 3) @ np.array(towards) <= 0.05
+    bm = bmesh.new()
+    bm.from_mesh(mesh)
+    bm.verts.ensure_lookup_table()
+    bmesh.ops.delete(bm, geom=[bm.verts[i] for i in np.flatnonzero(away)], context="VERTS")
+    bm.to_mesh(mesh)
+    bm.free()
+    mesh.update()
+
+
+def render_pixels(scene, name):
+    """The scene rendered to a PNG, as an (H, W, 4) array."""
+    path = os.path.join(os.environ["RIDGES_TMP"], name + ".png")
+    scene.render.filepath = path
+    bpy.ops.render.render(write_still=True)
+    image = bpy.data.images.load(path)
+    try:
+        return np.array(image.pixels[:]).reshape(image.size[1], image.size[0], 4)
+    finally:
+        bpy.data.images.remove(image)
+
+
 def scene_snapshot():
     """Every datablock name the add-on could touch, and the scene's object list."""
-    pools = ("objects", "collections", "materials", "curves", "meshes", "volumes")
+    pools = ("objects", "collections", "materials", "curves", "meshes", "volumes", "node_groups")
     names = {p: sorted(b.name for b in getattr(bpy.data, p)) for p in pools}
     names["scene objects"] = sorted(o.name for o in bpy.context.scene.objects)
     return names
@@ -100,9 +153,9 @@ class AddonTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.ridges = install_addon()
-        from ridges import bindings, result, scene_result, sources, styles
+        from ridges import bindings, node_groups, result, scene_result, sources, styles
         cls.bindings, cls.result, cls.scene_result = bindings, result, scene_result
-        cls.sources, cls.styles = sources, styles
+        cls.sources, cls.styles, cls.node_groups = sources, styles, node_groups
 
     def extract(self, obj):
         make_active(obj)
@@ -168,70 +221,252 @@ class AddonTest(unittest.TestCase):
         # Umbilics: the closed form moved by the object's world matrix, within 1 % of the
         # diagonal (issue 11's measure for meshed surfaces).
         um = typed["umbilics"]
-        self.assertEqual(um.instance_type, "VERTS")
+        self.assertEqual(um.modifiers["Ridges"].node_group.name, self.node_groups.UMBILICS_GROUP)
         world = [obj.matrix_world @ Vector((p.x / A, p.y / B, p.z / C)) for p in umbilics_body()]
         got = [um.matrix_world @ v.co for v in um.data.vertices]
         self.assertEqual(len(got), 4)
         tolerance = 0.01 * 2 * (A * A + B * B + C * C) ** 0.5  # semi-axes A, B, C in world
         for p in got:
             self.assertLess(min((p - w).length for w in world), tolerance)
+        self.assertEqual(len(evaluated_vertices(um)), 4 * 42)  # an icosphere on each
 
-        # The curves are the native result, split by type.
+        # The ridge objects hold the native result split by type, every ridge (the filters
+        # run in Geometry Nodes).
         native = self.native_result(obj)
-        expected = self.result.typed_polylines(native, bpy.context.scene.ridges.filters())
+        expected = self.result.typed_polylines(native)
         for kind in types:
-            curve = typed[kind].data
-            self.assertEqual(len(curve.splines), len(expected[kind]), kind)
-            self.assertEqual(sum(len(s.points) for s in curve.splines),
-                             sum(len(i) for i in expected[kind]), kind)
+            mesh = typed[kind].data
+            self.assertEqual(len(mesh.vertices), sum(len(i) for i in expected[kind]), kind)
+            self.assertEqual(len(mesh.edges), sum(len(i) - 1 for i in expected[kind]), kind)
         # The ellipsoid's ridge types (DESIGN.md section 4): crest z = 0, elliptic min x = 0,
         # hyperbolic max and min on y = 0.
         for kind in ("max-crest", "min-elliptic", "max-hyperbolic", "min-hyperbolic"):
-            self.assertGreater(len(typed[kind].data.splines), 0, kind)
-        # Every curve point lies on the ellipsoid (within the distance field's accuracy).
+            self.assertGreater(len(evaluated_vertices(typed[kind])), 0, kind)
+        # Every ridge point lies on the ellipsoid (within the fitted field's accuracy).
         inverse = obj.matrix_world.inverted()
         worst = 0.0
         for kind in types:
-            for s in typed[kind].data.splines:
-                for p in s.points:
-                    q = inverse @ Vector(p.co[:3])
-                    worst = max(worst, abs(q.length - 1.0))
+            o = typed[kind]
+            for v in o.data.vertices:
+                worst = max(worst, abs((inverse @ (o.matrix_world @ v.co)).length - 1.0))
         self.assertLess(worst, 0.02)
 
         # Materials coloured by type, visible in every engine; crests thicker.
         for kind in types + ("umbilics",):
-            o = typed[kind] if kind != "umbilics" else um.children[0]
-            mat = o.data.materials[0]
+            mat = self.node_groups.get_input(typed[kind], "Material")
             self.assertEqual(tuple(round(c, 4) for c in mat.diffuse_color[:3]),
                              tuple(round(c, 4) for c in self.styles.COLOURS[kind]))
             base = mat.node_tree.nodes["Principled BSDF"].inputs["Base Color"].default_value
             self.assertAlmostEqual(base[2], self.styles.COLOURS[kind][2], places=4)
-        self.assertGreater(typed["max-crest"].data.bevel_depth,
-                           typed["max-elliptic"].data.bevel_depth)
+        radius = {k: self.node_groups.get_input(typed[k], "Radius") for k in types}
+        self.assertGreater(radius["max-crest"], radius["max-elliptic"])
+
+    def test_attributes_reach_geometry_nodes(self):
+        # The evaluated tubes (what shaders and later modifiers see) carry the result's
+        # per-point attributes, equal to the native values.
+        obj = ellipsoid_object("EllipsoidAttributes")
+        self.extract(obj)
+        _, typed = self.curves_of(obj.name)
+        native = self.native_result(obj)
+        s = bpy.context.scene.ridges
+        ridge = np.repeat(np.arange(native.ridge_count), np.diff(native.offsets))
+        for kind in ("max-crest", "min-elliptic"):
+            ev = evaluated_attributes(typed[kind], ("k1", "k2", "class", "curvature", "ridge_id",
+                                                    "confidence", "ridge_confidence",
+                                                    "strength", "length", "sharpness"))
+            self.assertGreater(len(ev["k1"]), 0, kind)
+            ids = ev["ridge_id"].astype(int)
+            self.assertTrue(np.all((ids >= 0) & (ids < native.ridge_count)))
+            # Per ridge, the native values; per point, within the native ridge's range.
+            np.testing.assert_allclose(ev["strength"], native.strength[ids], rtol=1e-5)
+            np.testing.assert_allclose(ev["length"], native.length[ids] / native.diagonal,
+                                       rtol=1e-5)
+            self.assertTrue(np.all(ev["ridge_confidence"] >= s.min_confidence - 1e-6))
+            for name in ("k1", "k2"):
+                values = getattr(native, name)
+                lo = np.array([values[ridge == i].min() for i in ids])
+                hi = np.array([values[ridge == i].max() for i in ids])
+                self.assertTrue(np.all((ev[name] >= lo - 1e-4) & (ev[name] <= hi + 1e-4)), name)
+            curvature, cls = kind.split("-")
+            self.assertTrue(np.all(ev["curvature"] == self.result.CURVATURES.index(curvature)))
+            # A run's last point is the next run's first: it keeps its own class.
+            self.assertGreater(np.mean(ev["class"] == self.result.CLASSES.index(cls)), 0.9)
 
     def test_filters_and_thickness_update_live(self):
         obj = ellipsoid_object("EllipsoidFilters")
         self.extract(obj)
         s = bpy.context.scene.ridges
         _, typed = self.curves_of(obj.name)
-        before = {k: len(o.data.splines) for k, o in typed.items() if k in self.result.RIDGE_TYPES}
-        depth = typed["max-crest"].data.bevel_depth
+        ridge_kinds = [k for k in typed if k in self.result.RIDGE_TYPES]
+
+        def shown():
+            return {k: len(evaluated_vertices(typed[k])) for k in ridge_kinds}
+
+        before = shown()
+        radius = self.node_groups.get_input(typed["max-crest"], "Radius")
         try:
             s.show_max_crest = False
-            self.assertEqual(len(typed["max-crest"].data.splines), 0)
+            self.assertTrue(typed["max-crest"].hide_render and typed["max-crest"].hide_viewport)
             s.show_max_crest = True
-            self.assertEqual(len(typed["max-crest"].data.splines), before["max-crest"])
+            self.assertFalse(typed["max-crest"].hide_render)
             s.min_length = 5.0  # longer than any ridge of the ellipsoid: nothing is left
-            self.assertEqual(sum(len(o.data.splines) for k, o in typed.items() if k in before), 0)
+            self.assertEqual(sum(shown().values()), 0)
             s.min_length = 0.0
-            self.assertEqual({k: len(typed[k].data.splines) for k in before}, before)
+            self.assertEqual(shown(), before)
             s.thickness *= 2
-            self.assertAlmostEqual(typed["max-crest"].data.bevel_depth, 2 * depth, places=6)
+            self.assertAlmostEqual(self.node_groups.get_input(typed["max-crest"], "Radius"),
+                                   2 * radius, places=6)
+            # Umbilics are filtered with the ridges: the ellipsoid's are well above 0.5; one
+            # made doubtful goes.
+            um = typed["umbilics"]
+            self.assertEqual(len(evaluated_vertices(um)), 4 * 42)
+            um.data.attributes["confidence"].data[0].value = 0.2
+            um.update_tag()
+            self.assertEqual(len(evaluated_vertices(um)), 3 * 42)
+            s.min_confidence = 0.1
+            self.assertEqual(len(evaluated_vertices(um)), 4 * 42)
             s.show_umbilics = False
             self.assertTrue(typed["umbilics"].hide_render)
         finally:
-            s.property_unset("thickness")
-            s.show_umbilics = True
+            for name in ("thickness", "min_confidence", "show_umbilics"):
+                s.property_unset(name)
+
+    def test_result_lives_in_the_blend_file(self):
+        # Saved, reopened: the ridges are there, the filters still work, and they follow
+        # their source.
+        obj = ellipsoid_object("EllipsoidSaved")
+        self.extract(obj)
+        path = os.path.join(os.environ["RIDGES_TMP"], "saved.blend")
+        bpy.ops.wm.save_as_mainfile(filepath=path)
+        bpy.ops.wm.open_mainfile(filepath=path)
+        obj = bpy.data.objects["EllipsoidSaved"]
+        s = bpy.context.scene.ridges
+        _, typed = self.curves_of(obj.name)
+        crest = typed["max-crest"]
+        self.assertIs(crest.parent, obj)
+        before = len(evaluated_vertices(crest))
+        self.assertGreater(before, 0)
+        um = typed["umbilics"]
+        positions = [um.matrix_world @ v.co for v in um.data.vertices]
+        try:
+            s.min_length = 5.0
+            self.assertEqual(len(evaluated_vertices(crest)), 0)
+            s.min_length = 0.0
+            self.assertEqual(len(evaluated_vertices(crest)), before)
+            obj.location += Vector((1.0, -2.0, 0.5))
+            bpy.context.view_layer.update()
+            moved = [um.matrix_world @ v.co for v in um.data.vertices]
+            for p, q in zip(positions, moved):
+                self.assertLess((q - p - Vector((1.0, -2.0, 0.5))).length, 1e-5)
+        finally:
+            s.property_unset("min_length")
+
+    def test_ridges_show_above_the_surface(self):
+        # A Workbench top view of a torus and of a subdivided cube: of the ridge pixels a front
+        # view should show (ridge points facing the camera, rendered alone), at least 95 % show
+        # with the source drawn too (issue 12; centred on the exact surface they were 79-85 %).
+        scene = bpy.context.scene
+        scene.render.engine = "BLENDER_WORKBENCH"
+        scene.display.shading.color_type = "MATERIAL"
+        scene.render.resolution_x = scene.render.resolution_y = 300
+        scene.render.film_transparent = True
+        camera = new_object("TopCamera", bpy.data.cameras.new("TopCamera"))
+        camera.data.type, camera.data.ortho_scale = "ORTHO", 3.2
+        camera.location = (0, 0, 10)
+        scene.camera = camera
+        s = bpy.context.scene.ridges
+        s.min_confidence = 0.0  # every ridge, hidden or not by the default
+        others = [o for o in scene.objects if not o.hide_render and o is not camera]
+        for o in others:  # earlier tests' objects
+            o.hide_render = True
+        try:
+            for name in ("Torus", "SubdividedCube"):
+                if name == "Torus":
+                    bpy.ops.mesh.primitive_torus_add()
+                else:
+                    bpy.ops.mesh.primitive_cube_add()
+                    sub = bpy.context.active_object.modifiers.new("Subdivision", "SUBSURF")
+                    sub.levels = sub.render_levels = 3
+                obj = bpy.context.active_object
+                obj.name = name
+                bpy.ops.object.shade_smooth()
+                self.assertEqual(bpy.ops.ridges.extract(), {"FINISHED"})
+                coll, typed = self.curves_of(obj.name)
+                typed["umbilics"].hide_render = True
+                for kind in self.result.RIDGE_TYPES:
+                    keep_facing(typed[kind].data, Vector((0, 0, 1)))
+                obj.hide_render = True
+                should = render_pixels(scene, f"{name}-ridges")[..., 3] > 0.5
+                obj.hide_render = False
+                rgb = render_pixels(scene, f"{name}-all")[..., :3]
+                coloured = rgb.max(-1) - rgb.min(-1) > 0.12  # the surface is grey
+                self.assertGreater(should.sum(), 1000, name)
+                self.assertGreaterEqual((should & coloured).sum() / should.sum(), 0.95, name)
+                self.scene_result.remove(obj.name)
+                bpy.data.objects.remove(obj)
+        finally:
+            s.property_unset("min_confidence")
+            scene.render.film_transparent = False
+            bpy.data.objects.remove(camera)
+            for o in others:
+                o.hide_render = False
+
+    def test_tiny_and_huge_objects(self):
+        # The ellipsoid at 1 um and 10 km: the same umbilics, scaled (sent at size 1).
+        for size in (1e-6, 1e4):
+            mesh = unit_sphere_mesh(f"Sized{size:g}", 96, 48)
+            obj = new_object(f"Sized{size:g}", mesh)
+            obj.scale = (A * size, B * size, C * size)
+            obj.location = (5 * size, 0, 0)
+            bpy.context.view_layer.update()
+            self.assertEqual(self.extract(obj), {"FINISHED"}, size)
+            _, typed = self.curves_of(obj.name)
+            um = typed["umbilics"]
+            got = [(um.matrix_world @ v.co - obj.location) / size for v in um.data.vertices]
+            self.assertEqual(len(got), 4, size)
+            for p in got:
+                self.assertLess(min((p - w).length for w in umbilics_body()), 0.05, size)
+            ridge_k = evaluated_attributes(typed["max-crest"], ("k1",))["k1"]
+            # The crest z = 0: k1 from 2 (at y = +-2) to 3 (at x = +-3), over the size.
+            self.assertTrue(np.all((ridge_k * size > 1.8) & (ridge_k * size < 3.2)), size)
+
+    def test_panel_menu_and_preferences(self):
+        props = bpy.ops.ridges.extract.get_rna_type().properties
+        for name in ("filepath", "polynomial", "box", "json_path"):
+            self.assertTrue(props[name].is_hidden and props[name].is_skip_save, name)
+        # Object > Extract Ridges: F3 search finds operators through the menus.
+        from ridges import ui
+        self.assertIn(ui.object_menu, bpy.types.VIEW3D_MT_object._dyn_ui_initialize())
+        prefs = bpy.context.preferences.addons["ridges"].preferences
+        self.assertEqual(prefs.threads, 0)
+        # A new scene starts with the preferences' display defaults at its first extraction.
+        prefs.min_length = 0.125
+        scene = bpy.data.scenes.new("FreshScene")
+        try:
+            self.assertEqual(scene.ridges.min_length, 0.0)
+            from ridges import preferences
+            preferences.apply_defaults(scene.ridges)
+            self.assertAlmostEqual(scene.ridges.min_length, 0.125)
+            scene.ridges.min_length = 0.25
+            preferences.apply_defaults(scene.ridges)  # once only
+            self.assertAlmostEqual(scene.ridges.min_length, 0.25)
+        finally:
+            prefs.property_unset("min_length")
+            bpy.data.scenes.remove(scene)
+
+    def test_empty_result_adds_nothing(self):
+        # A sphere has no ridges: a message, and no objects in the scene.
+        mesh = bpy.data.meshes.new("IcoSphere")
+        bm = bmesh.new()
+        bmesh.ops.create_icosphere(bm, subdivisions=4, radius=1.0)
+        bm.to_mesh(mesh)
+        bm.free()
+        obj = new_object("IcoSphere", mesh)
+        make_active(obj)
+        before = scene_snapshot()
+        self.assertEqual(bpy.ops.ridges.extract(), {"FINISHED"})
+        self.assertEqual(scene_snapshot(), before)
+        self.assertIsNone(self.scene_result.source_collection(obj.name))
 
     def test_extracting_again_replaces_the_result(self):
         obj = ellipsoid_object("EllipsoidAgain")
@@ -280,9 +515,10 @@ class AddonTest(unittest.TestCase):
         for p in got:
             self.assertLess(min((p - w).length for w in world), 2 * A / 64)
         native = self.native_result(obj)
-        self.assertEqual(sum(len(o.data.splines) for k, o in typed.items()
+        self.assertEqual(sum(len(o.data.vertices) for k, o in typed.items()
                              if k in self.result.RIDGE_TYPES),
-                         sum(len(v) for v in self.result.typed_polylines(native).values()))
+                         sum(len(i) for v in self.result.typed_polylines(native).values()
+                             for i in v))
         # A grid that the file does not have: a clear error naming the grids it has.
         s = bpy.context.scene.ridges
         s.grid = "density"

@@ -111,9 +111,13 @@ def steps():
     before = snapshot()
     check(invoke_extract() == {"RUNNING_MODAL"}, "second invoke returns RUNNING_MODAL")
     t0 = time.perf_counter()
+    seen = set()  # (stage, percent) shown while the mesh becomes a field
     while operators.running.get("SlowEllipsoid", (0, "loading"))[1] in LOADING_STAGES \
             and time.perf_counter() - t0 < 60:
+        progress, stage = operators.running.get("SlowEllipsoid", (0, "loading"))
+        seen.add((stage, int(100 * progress)))
         yield 0.1
+    check(len(seen) >= 3, f"the progress moves while loading: {sorted(seen)}")
     yield 0.5
     check("SlowEllipsoid" in operators.running,
           f"the slow job is running: {operators.running.get('SlowEllipsoid')}")
@@ -179,15 +183,10 @@ def screenshot(path):
     cube.scale = (1.3, 1.0, 0.8)
     bpy.ops.object.shade_smooth()
     activate(cube)
-    # Ridges lie on the smooth isosurface, a little inside the mesh's flat facets: show that
-    # surface (the Isosurface option) instead of the mesh.
+    # The ridges are lifted over the cube's own facets: the mesh is shown as it is.
     settings = bpy.context.scene.ridges
-    settings.surface_mesh = True
     settings.thickness = 0.002
     check(bpy.ops.ridges.extract() == {"FINISHED"}, "the rounded cube's ridges")
-    cube.hide_set(True)
-    surface = next(o for o in scene_result.source_collection(cube.name).objects
-                   if o.get("ridge_type") == "surface")
     space = area.spaces.active
     space.show_region_ui = True
     space.shading.type = "SOLID"
@@ -196,13 +195,13 @@ def screenshot(path):
     space.overlay.show_axis_x = space.overlay.show_axis_y = False
     space.overlay.show_relationship_lines = False
     space.overlay.show_outline_selected = False
-    activate(surface)
+    activate(cube)
     with bpy.context.temp_override(window=window, area=area, region=region):
         bpy.ops.view3d.view_axis(type="FRONT")
         bpy.ops.view3d.view_orbit(angle=math.radians(30), type="ORBITLEFT")
         bpy.ops.view3d.view_orbit(angle=math.radians(25), type="ORBITUP")
         bpy.ops.view3d.view_selected()
-    surface.select_set(False)
+    cube.select_set(False)
     yield 0.5
     # The sidebar opens on its first tab; Ctrl+Wheel over the tabs cycles to "Ridges" (last).
     ui = next(r for r in area.regions if r.type == "UI")
