@@ -177,7 +177,7 @@ def build(scene, source_name, result, filters=Filters(), thickness=styles.DEFAUL
         collection[SOURCE_KEY] = source_name
         collection[DIAGONAL_KEY] = result.diagonal
         lift, direction = surface_lift(result.points, _covers(result, source),
-                                       LIFT_REACH * result.diagonal)
+                                       LIFT_REACH * result.diagonal, result.offsets)
         ridges_group = node_groups.group("ridges", created)
         for kind, typed in typed_meshes(result).items():
             mesh = _new(bpy.data.meshes, f"{source_name} {kind}", created)
