@@ -54,7 +54,9 @@ find_library(TEEM_LIBRARY teem REQUIRED)
 
 add_subdirectory(native)
 
-# The add-on zip, build/ridges-VERSION.zip (built with everything else).
+# The add-on zip, build/ridges-VERSION.zip (built with everything else), with the libraries
+# libridges.so needs; patchelf (Debian: patchelf) points their RUNPATH at the add-on's folder.
+find_program(PATCHELF_EXECUTABLE patchelf REQUIRED)
 file(READ ${PROJECT_SOURCE_DIR}/blender_manifest.toml manifest_text)
 string(REGEX MATCH "\nversion = \"([^\"]+)\"" _ "${manifest_text}")
 if(NOT CMAKE_MATCH_1 STREQUAL PROJECT_VERSION)
@@ -66,6 +68,7 @@ add_custom_command(OUTPUT ${RIDGES_ADDON_ZIP}
   COMMAND ${CMAKE_COMMAND} -DADDON_DIR=${PROJECT_SOURCE_DIR}/addon
     -DMANIFEST=${PROJECT_SOURCE_DIR}/blender_manifest.toml -DLIBRARY=$<TARGET_FILE:ridges>
     -DSTAGE=${CMAKE_BINARY_DIR}/addon-stage -DZIP=${RIDGES_ADDON_ZIP}
+    -DPATCHELF=${PATCHELF_EXECUTABLE} -DSTRIP=${CMAKE_STRIP}
     -P ${PROJECT_SOURCE_DIR}/cmake/package_addon.cmake
   DEPENDS ridges ${addon_sources} ${PROJECT_SOURCE_DIR}/blender_manifest.toml
     ${PROJECT_SOURCE_DIR}/cmake/package_addon.cmake

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Finds and loads libridges.so with ctypes: RIDGES_LIBRARY, else the copy next to the add-on,
-else (in a source checkout) build/lib."""
+else (in a source checkout) build/lib. The zip's copy finds the libraries it needs in lib/ beside
+it through its RUNPATH ($ORIGIN/lib, each of those has $ORIGIN): nothing to preload here."""
 import ctypes
 import os
 

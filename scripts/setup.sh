@@ -3,7 +3,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build pkg-config python3
+  build-essential cmake ninja-build pkg-config python3 patchelf
   clang-format clang libclang-rt-14-dev
   libgtest-dev libgmock-dev googletest
   libcli11-dev nlohmann-json3-dev libtbb-dev libeigen3-dev
