@@ -39,6 +39,16 @@ if(RIDGES_SANITIZE)
 endif()
 set_tests_properties(cli PROPERTIES ENVIRONMENT "${cli_env}")
 
+# The add-on zip is self-contained: each library in it resolves inside the unpacked folder or
+# to glibc and the C++ runtime, and libridges.so loads from there. Not in the sanitizer
+# configuration: its library needs the ASan runtime preloaded, which the zip does not bundle.
+if(NOT RIDGES_SANITIZE)
+  add_test(NAME addon_package
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/package/test_package.py
+      ${RIDGES_ADDON_ZIP})
+  set_tests_properties(addon_package PROPERTIES TIMEOUT 120 LABELS package)
+endif()
+
 # The add-on in headless Blender (Debian's blender, installed by scripts/setup.sh): the zip is
 # installed into a temporary user folder and tested there. Not in the sanitizer configuration:
 # Blender would need the sanitizer runtimes preloaded.
