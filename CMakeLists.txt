@@ -56,7 +56,14 @@ add_subdirectory(native)
 
 # The add-on zip, build/ridges-VERSION.zip (built with everything else), with the libraries
 # libridges.so needs; patchelf (Debian: patchelf) points their RUNPATH at the add-on's folder.
-find_program(PATCHELF_EXECUTABLE patchelf REQUIRED)
+# The bundling is written for Linux (ELF) only: elsewhere the zip is not built by default.
+set(addon_zip_all ALL)
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  find_program(PATCHELF_EXECUTABLE patchelf REQUIRED)
+else()
+  set(addon_zip_all "")
+  message(WARNING "addon_zip bundles libraries on Linux only (README, Blender add-on)")
+endif()
 file(READ ${PROJECT_SOURCE_DIR}/blender_manifest.toml manifest_text)
 string(REGEX MATCH "\nversion = \"([^\"]+)\"" _ "${manifest_text}")
 if(NOT CMAKE_MATCH_1 STREQUAL PROJECT_VERSION)
@@ -73,7 +80,7 @@ add_custom_command(OUTPUT ${RIDGES_ADDON_ZIP}
   DEPENDS ridges ${addon_sources} ${PROJECT_SOURCE_DIR}/blender_manifest.toml
     ${PROJECT_SOURCE_DIR}/cmake/package_addon.cmake
   COMMENT "Packaging the Blender add-on ${RIDGES_ADDON_ZIP}")
-add_custom_target(addon_zip ALL DEPENDS ${RIDGES_ADDON_ZIP})
+add_custom_target(addon_zip ${addon_zip_all} DEPENDS ${RIDGES_ADDON_ZIP})
 
 if(RIDGES_BUILD_TESTS)
   enable_testing()

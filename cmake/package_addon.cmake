@@ -4,6 +4,9 @@
 # OpenVDB, TBB, assimp, teem and nifti. Blender 3.4 installs it as the legacy add-on `ridges`;
 # Blender 4.2+ as an extension (a manifest in a single top folder is accepted).
 # Run with -DADDON_DIR= -DMANIFEST= -DLIBRARY= -DSTAGE= -DZIP= -DPATCHELF= -DSTRIP=
+if(NOT PATCHELF)
+  message(FATAL_ERROR "bundling the add-on's libraries is written for Linux (patchelf) only")
+endif()
 file(REMOVE_RECURSE "${STAGE}")
 file(MAKE_DIRECTORY "${STAGE}/ridges/lib")
 file(GLOB addon_files "${ADDON_DIR}/*.py")

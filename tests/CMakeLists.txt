@@ -42,7 +42,7 @@ set_tests_properties(cli PROPERTIES ENVIRONMENT "${cli_env}")
 # The add-on zip is self-contained: each library in it resolves inside the unpacked folder or
 # to glibc and the C++ runtime, and libridges.so loads from there. Not in the sanitizer
 # configuration: its library needs the ASan runtime preloaded, which the zip does not bundle.
-if(NOT RIDGES_SANITIZE)
+if(NOT RIDGES_SANITIZE AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   add_test(NAME addon_package
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/package/test_package.py
       ${RIDGES_ADDON_ZIP})
