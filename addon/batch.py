@@ -6,19 +6,46 @@
 
 INPUT is any file `ridges extract` reads (mesh, VDB, NRRD, NIfTI, raw-less volumes, points).
 The ridges come from the add-on's operator; the picture shows the isosurface they lie on with a
-quiet material, the ridges styled like the panel, umbilics as green markers. The result JSON is
-written next to the picture (OUT.json). Runs from a checkout (after the build) or from an
-installed add-on's folder; when the add-on is not enabled it is loaded from this folder.
+quiet grey material, the ridges styled like the panel, umbilics as green markers. The result
+JSON is written next to the picture (OUT.json). Runs from a checkout (after the build) or from
+an installed add-on's folder; when the add-on is not enabled it is loaded from this folder.
 Any failure prints "ridges batch: error: ..." and exits non-zero.
+
+Framing: the camera looks from --view at the largest connected part of the isosurface (by area;
+stray bits and the ridges on them are drawn but do not widen the framing), and the lens shift
+and distance are chosen so that this part's projection spans --fill of the frame.
+
+Up (--up auto): volumes and polynomials are z-up (NIfTI's RAS and NRRD's patient spaces put
+superior on +z; Blender's VDBs are z-up); STL files are z-up (3D printing's convention). Other
+meshes and point clouds (.obj .ply .off .xyz) have no convention: the coordinate axis nearest
+to the largest part's longest principal axis is up, which stands statues, busts and figures
+upright (moai, Max Planck, armadillo, bunny, camel: its neck). Limits: the sign is not guessed
+(+axis is up); flat things (plates, reliefs) stand on edge and long lying things (a dachshund,
+a tool) stand on end: give --up x|y|z for them.
+
+Exposure: Workbench uses its studio light; Eevee and Cycles three sun lights fixed to the
+camera and a dim world, Standard view transform, so the grey surface renders at about half
+white in every engine (measured by tests/blender/test_batch_engines.py) and the ridges keep the
+panel's colours.
 """
 import argparse
 import importlib.util
 import math
 import os
 import sys
+import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+
+VOLUME_SUFFIXES = (".vdb", ".nrrd", ".nhdr", ".nii", ".nii.gz", ".raw", ".rbs")
+# Linear RGB: what the camera sees behind the model, and the dim world that lights it.
+BACKDROP = (0.82, 0.82, 0.84)
+AMBIENT = (0.07, 0.07, 0.075)
+# Sun lights in camera space: (name, strength, direction the light travels).
+LIGHTS = (("key", 0.55, (0.55, -0.55, -1.0)), ("fill", 0.14, (-1.0, -0.2, -0.6)),
+          ("rim", 0.35, (0.2, -0.6, 1.0)))
+SURFACE_GREY = (0.78, 0.78, 0.76, 1)
 
 
 class BatchError(Exception):
@@ -27,7 +54,8 @@ class BatchError(Exception):
 
 def parse(argv):
     p = argparse.ArgumentParser(prog="batch.py", description=__doc__.split("\n\n")[0],
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
+                                formatter_class=argparse.RawDescriptionHelpFormatter,
+                                epilog="\n\n".join(__doc__.split("\n\n")[2:]))
     p.add_argument("input", nargs="?", help="a mesh, volume or point file")
     p.add_argument("--polynomial", help="extract from polynomial(x, y, z) = iso instead")
     p.add_argument("--box", type=float, nargs=6, metavar="V",
@@ -39,8 +67,14 @@ def parse(argv):
     p.add_argument("--samples", type=int, default=64, help="Eevee and Cycles samples")
     p.add_argument("--view", type=float, nargs=2, metavar=("AZIMUTH", "ELEVATION"),
                    default=(35.0, 25.0), help="camera direction in degrees (default 35 25)")
-    p.add_argument("--up", default="z", choices=["x", "y", "z"],
-                   help="the model's up axis (meshes often use y; default z)")
+    p.add_argument("--up", default="auto", choices=["auto", "x", "y", "z"],
+                   help="the model's up axis (default auto: see below)")
+    p.add_argument("--fill", type=float, default=0.9,
+                   help="fraction of the frame the model's largest part spans (default 0.9)")
+    p.add_argument("--transparent", action="store_true",
+                   help="transparent background (PNG with alpha)")
+    p.add_argument("--legend", action="store_true",
+                   help="a colour key of the ridge types shown, in the emptiest corner")
     p.add_argument("--turntable", type=int, default=0, metavar="N",
                    help="render N frames around the vertical axis instead of one picture")
     # Extraction, as the panel's settings.
@@ -69,6 +103,8 @@ def parse(argv):
         p.error("--polynomial needs --box XMIN XMAX YMIN YMAX ZMIN ZMAX")
     if args.width < 16 or args.height < 16:
         p.error("--width and --height must be at least 16")
+    if not 0.1 <= args.fill <= 1.0:
+        p.error("--fill must be between 0.1 and 1")
     return args
 
 
@@ -98,7 +134,8 @@ def configure(scene, args, result_types):
     s.grid = args.grid
     if args.iso is not None:
         s.use_iso, s.iso = True, args.iso
-    s.surface_mesh = not args.no_surface
+    # The surface is always extracted: the camera is framed on it (hidden with --no-surface).
+    s.surface_mesh = True
     s.min_length, s.min_strength, s.min_sharpness = (args.min_length, args.min_strength,
                                                      args.min_sharpness)
     if args.thickness is not None:
@@ -117,10 +154,169 @@ def clear_scene(bpy):
         bpy.data.objects.remove(obj)
 
 
-def bounds(objects):
+# --- What to frame ----------------------------------------------------------------------------
+
+def vertex_components(triangles, n_vertices):
+    """Component label of every vertex (connected through triangle edges): union-find with
+    hooking of roots onto smaller roots and path halving until every vertex points at its
+    root, vectorised over all edges at once."""
+    import numpy as np
+    parent = np.arange(n_vertices)
+    a = np.concatenate([triangles[:, 0], triangles[:, 1], triangles[:, 2]])
+    b = np.concatenate([triangles[:, 1], triangles[:, 2], triangles[:, 0]])
+    while True:
+        ra, rb = parent[a], parent[b]
+        differ = ra != rb
+        if not differ.any():
+            return parent
+        lo, hi = np.minimum(ra[differ], rb[differ]), np.maximum(ra[differ], rb[differ])
+        parent[hi] = lo  # roots only, and always onto a smaller label: no cycles
+        while True:
+            grand = parent[parent]
+            if np.array_equal(grand, parent):
+                break
+            parent = grand
+
+
+def largest_part(vertices, triangles):
+    """(vertices, triangles) of the connected part of the surface with the largest area."""
+    import numpy as np
+    label = vertex_components(triangles, len(vertices))
+    tri_label = label[triangles[:, 0]]
+    p = vertices[triangles]
+    area = 0.5 * np.linalg.norm(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=1)
+    roots, inverse = np.unique(tri_label, return_inverse=True)
+    biggest = roots[np.argmax(np.bincount(inverse, weights=area))]
+    keep = tri_label == biggest
+    return vertices[label == biggest], triangles[keep]
+
+
+def framed_points(result):
+    """(points to frame on, triangles of the largest part or None): the largest part of the
+    isosurface, or every ridge point and umbilic when there is no surface."""
+    import numpy as np
+    v, t = result.surface_vertices, result.surface_triangles
+    if len(v) and len(t):
+        part_v, part_t = largest_part(np.asarray(v, np.float64), np.asarray(t, np.int64))
+        return part_v, (np.asarray(v, np.float64), part_t)
+    pts = [np.asarray(result.points, np.float64).reshape(-1, 3),
+           np.asarray(result.umbilic_position, np.float64).reshape(-1, 3)]
+    pts = np.concatenate(pts)
+    if len(pts) == 0:
+        raise BatchError("nothing was extracted: no ridges and no surface to frame")
+    return pts, None
+
+
+def principal_up(surface):
+    """The coordinate axis nearest to the longest principal axis of a surface (area-weighted
+    triangle centroids) or point set."""
+    import numpy as np
+    if isinstance(surface, tuple):
+        v, t = surface
+        p = v[t]
+        w = 0.5 * np.linalg.norm(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=1)
+        c = p.mean(axis=1)
+    else:
+        c, w = surface, np.ones(len(surface))
+    w = w / max(w.sum(), 1e-300)
+    d = c - (w[:, None] * c).sum(0)
+    _, vectors = np.linalg.eigh((w[:, None] * d).T @ d)
+    return "xyz"[int(np.argmax(np.abs(vectors[:, -1])))]
+
+
+def up_axis(args, surface):
+    """--up, or by the rule in the module's docstring."""
+    if args.up != "auto":
+        return args.up, "given"
+    if args.polynomial:
+        return "z", "polynomial"
+    name = args.input.lower()
+    if name.endswith(VOLUME_SUFFIXES):
+        return "z", "volume"
+    if name.endswith(".stl"):
+        return "z", "STL"
+    return principal_up(surface), "principal axis"
+
+
+# --- Camera ----------------------------------------------------------------------------------
+
+def view_basis(up_name, azimuth, elevation):
+    """(direction from the model to the camera, camera right, camera up) as numpy vectors;
+    azimuth and elevation are taken about the model's up axis."""
+    import numpy as np
+    up = np.eye(3)["xyz".index(up_name)]
+    ahead = np.array({"x": (0, 0, -1), "y": (0, 0, 1), "z": (0, -1, 0)}[up_name], float)
+    side = np.cross(ahead, up)
+    a, e = math.radians(azimuth), math.radians(elevation)
+    direction = (math.cos(e) * math.sin(a)) * -side + (math.cos(e) * math.cos(a)) * ahead \
+        + math.sin(e) * up
+    right = np.cross(-direction, up)
+    if np.linalg.norm(right) < 1e-9:  # looking straight along up: any right will do
+        right = side
+    right /= np.linalg.norm(right)
+    return direction, right, np.cross(right, -direction)
+
+
+def half_tangents(cam_data, width, height):
+    """tan of the half field of view across and up the frame (the sensor spans the longer
+    side, Blender's AUTO sensor fit)."""
+    t = cam_data.sensor_width / (2 * cam_data.lens)
+    return (t, t * height / width) if width >= height else (t * width / height, t)
+
+
+def projected_box(points, centre, basis, distance):
+    """(min, max) of the points' image-plane coordinates (x / depth, y / depth) and their
+    smallest depth, for a camera at centre + distance * direction."""
+    import numpy as np
+    direction, right, up = basis
+    d = points - centre
+    depth = distance - d @ direction
+    xy = np.stack([d @ right, d @ up], axis=1) / np.maximum(depth, 1e-12)[:, None]
+    return xy.min(0), xy.max(0), float(depth.min())
+
+
+def fit_view(points, basis, tangents, fill):
+    """(centre, distance, shift_x, shift_y, larger half tangent): the camera distance at which
+    the points' projection spans `fill` of the frame, centred by the lens shift (the view
+    direction stays as asked)."""
+    import numpy as np
+    lo, hi = points.min(0), points.max(0)
+    centre = (lo + hi) / 2
+    radius = max(float(np.linalg.norm(hi - lo)) / 2, 1e-9)
+    half = np.array(tangents)
+    distance = radius / math.sin(math.atan(half.min())) * 1.02  # the bounding sphere fits
+    for _ in range(30):
+        bmin, bmax, near = projected_box(points, centre, basis, distance)
+        ratio = float(np.max((bmax - bmin) / 2 / (fill * half)))
+        # The projection shrinks about as 1 / distance; never closer than just before the
+        # nearest point.
+        new = max(distance * ratio, distance - near + 0.02 * radius)
+        if abs(new - distance) < 1e-4 * distance:
+            break
+        distance = new
+    bmin, bmax, _ = projected_box(points, centre, basis, distance)
+    mid = (bmin + bmax) / 2
+    larger = float(half.max())
+    return centre, distance, mid[0] / (2 * larger), mid[1] / (2 * larger)
+
+
+def point_camera(cam, centre, distance, basis, shift):
+    from mathutils import Matrix
+    direction, right, up = basis
+    loc = centre + distance * direction
+    cam.matrix_world = Matrix((
+        (right[0], up[0], direction[0], loc[0]),
+        (right[1], up[1], direction[1], loc[1]),
+        (right[2], up[2], direction[2], loc[2]),
+        (0, 0, 0, 1)))
+    cam.data.shift_x, cam.data.shift_y = shift
+
+
+def model_extent(collection):
+    """Centre and radius of everything drawn, for the clipping range."""
     import numpy as np
     pts = []
-    for o in objects:
+    for o in collection.objects:
         if o.type == "MESH" and len(o.data.vertices):
             co = np.empty(3 * len(o.data.vertices))
             o.data.vertices.foreach_get("co", co)
@@ -130,91 +326,327 @@ def bounds(objects):
                 co = np.empty(4 * len(s.points))
                 s.points.foreach_get("co", co)
                 pts.append(co.reshape(-1, 4)[:, :3])
-    if not pts:
-        raise BatchError("nothing was extracted: no ridges and no surface to frame")
-    pts = np.concatenate(pts)
+    pts = np.concatenate(pts) if pts else np.zeros((1, 3))
     lo, hi = pts.min(0), pts.max(0)
     return (lo + hi) / 2, float(np.linalg.norm(hi - lo)) / 2
 
 
-def stage(bpy, scene, args, collection):
-    """Camera fitted to the result's bounding sphere, three lights, quiet surface material."""
-    from mathutils import Matrix, Vector
-    centre, radius = bounds(collection.objects)
-    centre = Vector(centre)
-    cam_data = bpy.data.cameras.new("Ridges camera")
-    cam_data.lens = 50
-    cam = bpy.data.objects.new("Ridges camera", cam_data)
-    scene.collection.objects.link(cam)
-    scene.camera = cam
-    # Distance at which the bounding sphere fits the narrower field of view. The sensor width
-    # spans the longer side of the picture.
-    aspect = args.width / args.height
-    half_fov = math.atan(cam_data.sensor_width / (2 * cam_data.lens))
-    half_fov = math.atan(math.tan(half_fov) * min(aspect, 1 / aspect))
-    distance = 1.02 * radius / math.sin(half_fov)
-    cam_data.clip_start, cam_data.clip_end = distance / 100, distance * 4
+class Framing:
+    """The camera for each frame: one distance for all (a turntable does not zoom), each
+    frame's own lens shift."""
 
-    # Azimuth and elevation are taken about the model's up axis.
-    up = Vector({"x": (1, 0, 0), "y": (0, 1, 0), "z": (0, 0, 1)}[args.up])
-    ahead = Vector({"x": (0, 0, -1), "y": (0, 0, 1), "z": (0, -1, 0)}[args.up])
-    side = ahead.cross(up)
+    def __init__(self, cam, points, up_name, args, extent):
+        self.cam, self.points, self.up, self.args = cam, points, up_name, args
+        self.tangents = half_tangents(cam.data, args.width, args.height)
+        views = [(args.view[0] + 360.0 * i / max(args.turntable, 1), args.view[1])
+                 for i in range(max(args.turntable, 1))]
+        self.bases = [view_basis(up_name, *v) for v in views]
+        fits = [fit_view(points, b, self.tangents, args.fill) for b in self.bases]
+        self.centre = fits[0][0]
+        self.distance = max(f[1] for f in fits)
+        far_centre, far_radius = extent
+        reach = self.distance + float(((far_centre - self.centre) ** 2).sum()) ** 0.5 + far_radius
+        cam.data.clip_start, cam.data.clip_end = self.distance / 1000, 2 * reach
 
-    def place(azimuth, elevation):
-        a, e = math.radians(azimuth), math.radians(elevation)
-        direction = (math.cos(e) * math.sin(a)) * -side + (math.cos(e) * math.cos(a)) * ahead \
-            + math.sin(e) * up
-        cam.location = centre + distance * direction
-        forward = -direction
-        right = forward.cross(up).normalized()
-        cam_up = right.cross(forward)
-        cam.matrix_world = Matrix((
-            (right.x, cam_up.x, -forward.x, cam.location.x),
-            (right.y, cam_up.y, -forward.y, cam.location.y),
-            (right.z, cam_up.z, -forward.z, cam.location.z),
-            (0, 0, 0, 1)))
+    def place(self, frame):
+        """Points the camera for frame `frame` (0-based)."""
+        basis = self.bases[frame]
+        bmin, bmax, _ = projected_box(self.points, self.centre, basis, self.distance)
+        larger = max(self.tangents)
+        shift = tuple(float(v) for v in (bmin + bmax) / 2 / (2 * larger))
+        point_camera(self.cam, self.centre, self.distance, basis, shift)
 
-    for name, energy, rot in (("key", 2.0, (50, 10, 30)), ("fill", 0.5, (60, -20, -120)),
-                              ("rim", 0.8, (-40, 0, 180))):
+    def pixels(self, points, frame):
+        """Pixel (column, row from the top) of each point in frame `frame`."""
+        import numpy as np
+        basis = self.bases[frame]
+        bmin, bmax, _ = projected_box(self.points, self.centre, basis, self.distance)
+        offset = (bmin + bmax) / 2
+        direction, right, up = basis
+        d = points - self.centre
+        depth = np.maximum(self.distance - d @ direction, 1e-12)
+        x = ((d @ right) / depth - offset[0]) / self.tangents[0]
+        y = ((d @ up) / depth - offset[1]) / self.tangents[1]
+        return (x + 1) / 2 * self.args.width, (1 - y) / 2 * self.args.height
+
+
+# --- Lights, world, engine --------------------------------------------------------------------
+
+def add_lights(bpy, scene, cam):
+    """Sun lights parented to the camera, so every view and every turntable frame is lit
+    alike."""
+    from mathutils import Vector
+    for name, energy, travel in LIGHTS:
         light = bpy.data.lights.new("Ridges " + name, "SUN")
         light.energy = energy
         obj = bpy.data.objects.new("Ridges " + name, light)
-        obj.rotation_euler = tuple(math.radians(v) for v in rot)
+        obj.rotation_euler = Vector(travel).normalized().to_track_quat("-Z", "Y").to_euler()
+        obj.parent = cam
         scene.collection.objects.link(obj)
+
+
+def add_world(bpy, scene):
+    """The camera sees the backdrop; the model is lit by a dim ambient (Light Path: is camera
+    ray), so the backdrop's brightness does not wash the surface out."""
     world = bpy.data.worlds.new("Ridges world")
-    world.color = (0.55, 0.56, 0.58)  # Workbench background
+    world.color = BACKDROP[:3]
     world.use_nodes = True
-    bg = world.node_tree.nodes.get("Background")
-    if bg is not None:
-        bg.inputs["Color"].default_value = (0.9, 0.9, 0.92, 1)
-        bg.inputs["Strength"].default_value = 0.3
+    nodes, links = world.node_tree.nodes, world.node_tree.links
+    nodes.clear()
+    ambient, backdrop = nodes.new("ShaderNodeBackground"), nodes.new("ShaderNodeBackground")
+    ambient.inputs["Color"].default_value = (*AMBIENT, 1)
+    backdrop.inputs["Color"].default_value = (*BACKDROP, 1)
+    mix, path = nodes.new("ShaderNodeMixShader"), nodes.new("ShaderNodeLightPath")
+    out = nodes.new("ShaderNodeOutputWorld")
+    links.new(path.outputs["Is Camera Ray"], mix.inputs["Fac"])
+    links.new(ambient.outputs["Background"], mix.inputs[1])
+    links.new(backdrop.outputs["Background"], mix.inputs[2])
+    links.new(mix.outputs["Shader"], out.inputs["Surface"])
     scene.world = world
-    return place
+
+
+def eevee_engine(render):
+    # Blender 4.2-4.x call Eevee BLENDER_EEVEE_NEXT; 3.x, 4.0-4.1 and 5.x BLENDER_EEVEE.
+    for name in ("BLENDER_EEVEE_NEXT", "BLENDER_EEVEE"):
+        try:
+            render.engine = name
+            return
+        except TypeError:
+            continue
+    raise BatchError("this Blender has no Eevee engine")
 
 
 def set_engine(scene, args):
     r = scene.render
     r.resolution_x, r.resolution_y, r.resolution_percentage = args.width, args.height, 100
     r.image_settings.file_format = "PNG"
-    r.film_transparent = False
+    r.image_settings.color_mode = "RGBA" if args.transparent else "RGB"
+    r.film_transparent = args.transparent
     if args.engine == "WORKBENCH":
         r.engine = "BLENDER_WORKBENCH"
         shading = scene.display.shading
         shading.light, shading.color_type = "STUDIO", "MATERIAL"
         shading.show_cavity = False
         shading.background_type = "VIEWPORT"
-        shading.background_color = (0.92, 0.92, 0.93)
+        shading.background_color = BACKDROP
         scene.display.render_aa = "8"
     elif args.engine == "EEVEE":
-        r.engine = "BLENDER_EEVEE"
+        eevee_engine(r)
         scene.eevee.taa_render_samples = args.samples
-        scene.eevee.use_gtao = True
+        if hasattr(scene.eevee, "use_gtao"):  # 3.x-4.1; Eevee Next always does it
+            scene.eevee.use_gtao = True
     else:
         r.engine = "CYCLES"
         scene.cycles.samples = args.samples
         scene.cycles.use_denoising = False
         scene.cycles.device = "CPU"
+    # Standard keeps the ridge colours as the panel shows them; the lights are set for it.
     scene.view_settings.view_transform = "Standard"
+    try:
+        scene.view_settings.look = "None"
+    except TypeError:  # looks are named per view transform in 4.x
+        pass
+    scene.view_settings.exposure, scene.view_settings.gamma = 0.0, 1.0
+
+
+# --- Legend -----------------------------------------------------------------------------------
+
+def shown_keys(collection, styles, ridge_types, type_key):
+    """[(label, linear RGB)] of the ridge types drawn in the picture, and the umbilics."""
+    drawn = {}
+    for obj in collection.objects:
+        kind = obj.get(type_key)
+        if obj.hide_render:
+            continue
+        if kind in ridge_types and len(obj.data.splines):
+            drawn[kind] = True
+        elif kind == "umbilics" and len(obj.data.vertices):
+            drawn[kind] = True
+    return [(k.replace("-", " ") if k != "umbilics" else "umbilic", styles.COLOURS[k])
+            for k in (*ridge_types, "umbilics") if k in drawn]
+
+
+def flat_material(bpy, name, rgb):
+    m = bpy.data.materials.new(name)
+    m.diffuse_color = (*rgb, 1)
+    return m
+
+
+def render_legend(bpy, keys, width, height, path):
+    """Renders the key (a colour patch and a label per row, top left) with Workbench's flat
+    light on a transparent background: Blender's own font, no other dependency."""
+    scene = bpy.data.scenes.new("Ridges legend")
+    r = scene.render
+    r.engine = "BLENDER_WORKBENCH"
+    r.resolution_x, r.resolution_y, r.resolution_percentage = width, height, 100
+    r.film_transparent = True
+    r.image_settings.file_format, r.image_settings.color_mode = "PNG", "RGBA"
+    scene.display.shading.light, scene.display.shading.color_type = "FLAT", "MATERIAL"
+    scene.display.render_aa = "16"
+    scene.view_settings.view_transform, scene.view_settings.look = "Standard", "None"
+    # One Blender unit is one pixel: the orthographic camera spans the longer side.
+    cam = bpy.data.objects.new("Ridges legend camera", bpy.data.cameras.new("Ridges legend"))
+    cam.data.type, cam.data.ortho_scale = "ORTHO", max(width, height)
+    cam.location = (width / 2, height / 2, 10)
+    scene.collection.objects.link(cam)
+    scene.camera = cam
+    unit = max(11, round(min(width, height) / 30))  # text size in pixels
+    ink = flat_material(bpy, "Ridges legend ink", (0.02, 0.02, 0.02))
+    for i, (label, rgb) in enumerate(keys):
+        base = height - unit * (1.5 * i + 1.2)
+        patch = bpy.data.meshes.new(f"Ridges legend {label}")
+        x0, x1, y0, y1 = unit * 0.2, unit * 1.8, base + unit * 0.05, base + unit * 0.6
+        patch.from_pydata([(x0, y0, 0), (x1, y0, 0), (x1, y1, 0), (x0, y1, 0)], [],
+                          [(0, 1, 2, 3)])
+        patch.materials.append(flat_material(bpy, f"Ridges legend {label}", rgb))
+        scene.collection.objects.link(bpy.data.objects.new(patch.name, patch))
+        text = bpy.data.curves.new(f"Ridges legend {label} text", "FONT")
+        text.body, text.size = label, unit
+        text.materials.append(ink)
+        obj = bpy.data.objects.new(text.name, text)
+        obj.location = (unit * 2.4, base, 0)
+        scene.collection.objects.link(obj)
+    r.filepath = path
+    bpy.ops.render.render(write_still=True, scene=scene.name)
+    if not os.path.isfile(path):
+        raise BatchError("the legend's render was not written")
+    return unit
+
+
+def read_rgba(bpy, path):
+    """(H, W, 4) float array of a PNG's stored values, top row first."""
+    import numpy as np
+    image = bpy.data.images.load(path)
+    try:
+        w, h = image.size
+        px = np.empty(w * h * 4, np.float32)
+        image.pixels.foreach_get(px)
+    finally:
+        bpy.data.images.remove(image)
+    return px.reshape(h, w, 4)[::-1]
+
+
+def write_rgba(bpy, pixels, path):
+    import numpy as np
+    h, w = pixels.shape[:2]
+    image = bpy.data.images.new("Ridges picture", w, h, alpha=True)
+    try:
+        image.pixels.foreach_set(np.ascontiguousarray(pixels[::-1]).ravel())
+        image.filepath_raw, image.file_format = path, "PNG"
+        image.save()
+    finally:
+        bpy.data.images.remove(image)
+
+
+def over(top, bottom):
+    """Straight-alpha `top` over `bottom`, both (H, W, 4)."""
+    import numpy as np
+    at, ab = top[..., 3:], bottom[..., 3:]
+    a = at + ab * (1 - at)
+    rgb = (top[..., :3] * at + bottom[..., :3] * ab * (1 - at)) / np.maximum(a, 1e-6)
+    return np.concatenate([rgb, a], axis=-1)
+
+
+def legend_card(legend, unit):
+    """The rendered key cropped to its ink, on a light translucent card."""
+    import numpy as np
+    ys, xs = np.nonzero(legend[..., 3] > 0.01)
+    pad = max(2, unit // 2)
+    crop = legend[max(ys.min() - pad, 0):ys.max() + pad + 1, max(xs.min() - pad, 0):xs.max() + pad + 1]
+    card = np.empty_like(crop)
+    card[...] = (0.97, 0.97, 0.97, 0.85)
+    return over(crop, card)
+
+
+def emptiest_corner(occupied, size, margin):
+    """(row, column) of the top left of the corner rectangle of `size` that covers the fewest
+    occupied pixels; top left wins ties, then top right, bottom left, bottom right."""
+    h, w = occupied.shape
+    ch, cw = size
+    corners = [(margin, margin), (margin, w - cw - margin), (h - ch - margin, margin),
+               (h - ch - margin, w - cw - margin)]
+    return min(corners, key=lambda c: occupied[c[0]:c[0] + ch, c[1]:c[1] + cw].sum())
+
+
+def occupancy(framing, points, frames):
+    """Pixels any drawn point falls on, in any of the frames."""
+    import numpy as np
+    hit = np.zeros((framing.args.height, framing.args.width), bool)
+    for f in frames:
+        col, row = framing.pixels(points, f)
+        inside = (col >= 0) & (col < hit.shape[1]) & (row >= 0) & (row < hit.shape[0])
+        hit[row[inside].astype(int), col[inside].astype(int)] = True
+    return hit
+
+
+class Legend:
+    """The key, placed once for all frames in the corner the model leaves emptiest."""
+
+    def __init__(self, bpy, keys, framing, drawn_points, frames):
+        if not keys:
+            raise BatchError("--legend: nothing is shown to make a key of")
+        fd, path = tempfile.mkstemp(suffix=".png", prefix="ridges-legend-")
+        os.close(fd)
+        try:
+            unit = render_legend(bpy, keys, framing.args.width, framing.args.height, path)
+            self.card = legend_card(read_rgba(bpy, path), unit)
+        finally:
+            os.remove(path)
+        occupied = occupancy(framing, drawn_points, frames)
+        size = self.card.shape[:2]
+        if size[0] > occupied.shape[0] or size[1] > occupied.shape[1]:
+            raise BatchError("--legend: the picture is too small for the key")
+        self.corner = emptiest_corner(occupied, size, max(2, unit // 2))
+
+    def draw(self, bpy, path):
+        picture = read_rgba(bpy, path)
+        (r, c), (h, w) = self.corner, self.card.shape[:2]
+        picture[r:r + h, c:c + w] = over(self.card, picture[r:r + h, c:c + w])
+        write_rgba(bpy, picture, path)
+
+
+def drawn_points(result, collection, type_key):
+    """Every vertex of the surface shown and every ridge point, for placing the legend."""
+    import numpy as np
+    pts = [np.asarray(result.points, np.float64).reshape(-1, 3),
+           np.asarray(result.umbilic_position, np.float64).reshape(-1, 3)]
+    for obj in collection.objects:
+        if obj.get(type_key) == "surface" and not obj.hide_render:
+            pts.append(np.asarray(result.surface_vertices, np.float64).reshape(-1, 3))
+    return np.concatenate(pts)
+
+
+# --- The run ----------------------------------------------------------------------------------
+
+def extract(bpy, args, json_path):
+    try:
+        if args.polynomial:
+            status = bpy.ops.ridges.extract(polynomial=args.polynomial, box=args.box,
+                                            json_path=json_path)
+        else:
+            status = bpy.ops.ridges.extract(filepath=os.path.abspath(args.input),
+                                            json_path=json_path)
+    except RuntimeError as e:
+        raise BatchError(str(e).strip().removeprefix("Error: ")) from None
+    if status != {"FINISHED"}:
+        raise BatchError("the extraction did not finish")
+
+
+def add_camera(bpy, scene):
+    cam_data = bpy.data.cameras.new("Ridges camera")
+    cam_data.lens = 50
+    cam_data.sensor_fit = "AUTO"
+    cam = bpy.data.objects.new("Ridges camera", cam_data)
+    scene.collection.objects.link(cam)
+    scene.camera = cam
+    return cam
+
+
+def output_paths(args, out):
+    if args.turntable <= 0:
+        return [out]
+    stem, ext = os.path.splitext(out)
+    return [f"{stem}_{i + 1:04d}{ext or '.png'}" for i in range(args.turntable)]
 
 
 def run(argv):
@@ -229,53 +661,55 @@ def run(argv):
     from importlib import import_module
     result_mod = import_module(ridges.__name__ + ".result")
     scene_result = import_module(ridges.__name__ + ".scene_result")
+    styles = import_module(ridges.__name__ + ".styles")
     scene = bpy.context.scene
     clear_scene(bpy)
     configure(scene, args, list(result_mod.RIDGE_TYPES))
     json_path = os.path.splitext(out)[0] + ".json"
     t0 = time.perf_counter()
-    try:
-        if args.polynomial:
-            status = bpy.ops.ridges.extract(polynomial=args.polynomial, box=args.box,
-                                            json_path=json_path)
-        else:
-            status = bpy.ops.ridges.extract(filepath=os.path.abspath(args.input),
-                                            json_path=json_path)
-    except RuntimeError as e:
-        raise BatchError(str(e).strip().removeprefix("Error: ")) from None
-    if status != {"FINISHED"}:
-        raise BatchError("the extraction did not finish")
+    extract(bpy, args, json_path)
     extract_seconds = time.perf_counter() - t0
     name = "polynomial" if args.polynomial else os.path.basename(args.input)
     collection = scene_result.source_collection(name)
     result = scene_result.result_of(collection)
     if result.ridge_count == 0 and len(result.umbilic_position) == 0:
         raise BatchError("nothing extracted: the surface has no ridges and no umbilics")
+    for obj in collection.objects:
+        if obj.get(scene_result.TYPE_KEY) == "surface":
+            obj.hide_render = obj.hide_viewport = args.no_surface
     surface_material = bpy.data.materials.get("Ridges surface")
     if surface_material is not None:
-        surface_material.diffuse_color = (0.78, 0.78, 0.76, 1)
-    place = stage(bpy, scene, args, collection)
+        surface_material.diffuse_color = SURFACE_GREY
+
+    points, surface = framed_points(result)
+    up, why = up_axis(args, surface if surface is not None else points)
+    cam = add_camera(bpy, scene)
+    add_lights(bpy, scene, cam)
+    add_world(bpy, scene)
     set_engine(scene, args)
+    framing = Framing(cam, points, up, args, model_extent(collection))
+    paths = output_paths(args, out)
+    legend, keys = None, []
+    if args.legend:
+        keys = shown_keys(collection, styles, result_mod.RIDGE_TYPES, scene_result.TYPE_KEY)
+        legend = Legend(bpy, keys, framing, drawn_points(result, collection,
+                                                         scene_result.TYPE_KEY), range(len(paths)))
     t1 = time.perf_counter()
-    written = []
-    if args.turntable > 0:
-        stem, ext = os.path.splitext(out)
-        for i in range(args.turntable):
-            place(args.view[0] + 360.0 * i / args.turntable, args.view[1])
-            scene.render.filepath = f"{stem}_{i + 1:04d}{ext or '.png'}"
-            bpy.ops.render.render(write_still=True)
-            written.append(scene.render.filepath)
-    else:
-        place(*args.view)
-        scene.render.filepath = out
-        bpy.ops.render.render(write_still=True)
-        written.append(out)
-    for path in written:
+    for frame, path in enumerate(paths):
+        framing.place(frame)
+        scene.render.filepath = path
+        bpy.ops.render.render(write_still=True, scene=scene.name)
         if not os.path.isfile(path):
             raise BatchError(f"the render did not write {path}")
+        if legend is not None:
+            legend.draw(bpy, path)
+    framed = (f"{len(points)} of {len(result.surface_vertices)} surface vertices"
+              if surface is not None else "the ridges (no surface)")
+    key = f"legend: {', '.join(label for label, _ in keys)}; " if keys else ""
     print(f"ridges batch: {result.ridge_count} ridges, {len(result.umbilic_position)} umbilics; "
-          f"extraction {extract_seconds:.1f} s, rendering {time.perf_counter() - t1:.1f} s; "
-          f"wrote {', '.join(written)} and {json_path}", flush=True)
+          f"up {up} ({why}); framed on {framed}; {key}extraction {extract_seconds:.1f} s, "
+          f"rendering {time.perf_counter() - t1:.1f} s; wrote {', '.join(paths)} and {json_path}",
+          flush=True)
 
 
 def main():
