@@ -41,9 +41,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 VOLUME_SUFFIXES = (".vdb", ".nrrd", ".nhdr", ".nii", ".nii.gz", ".raw", ".rbs")
 # Linear RGB: what the camera sees behind the model, and the dim world that lights it.
 BACKDROP = (0.82, 0.82, 0.84)
-AMBIENT = (0.07, 0.07, 0.075)
+AMBIENT = (0.05, 0.05, 0.053)
 # Sun lights in camera space: (name, strength, direction the light travels).
-LIGHTS = (("key", 0.55, (0.55, -0.55, -1.0)), ("fill", 0.14, (-1.0, -0.2, -0.6)),
+LIGHTS = (("key", 0.85, (0.55, -0.55, -1.0)), ("fill", 0.12, (-1.0, -0.2, -0.6)),
           ("rim", 0.35, (0.2, -0.6, 1.0)))
 SURFACE_GREY = (0.78, 0.78, 0.76, 1)
 

@@ -55,6 +55,10 @@ if(NOT RIDGES_SANITIZE)
     add_test(NAME blender_batch
       COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_batch.py
         ${BLENDER_EXECUTABLE} ${RIDGES_ADDON_ZIP})
+    add_test(NAME blender_batch_engines
+      COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_batch_engines.py
+        ${BLENDER_EXECUTABLE})
+    set_tests_properties(blender_batch_engines PROPERTIES TIMEOUT 600 LABELS blender)
   else()
     add_test(NAME blender_addon COMMAND ${CMAKE_COMMAND} -E echo
       "blender not found: run scripts/setup.sh (Debian package blender)")
