@@ -17,11 +17,14 @@ and distance are chosen so that this part's projection spans --fill of the frame
 
 Up (--up auto): volumes and polynomials are z-up (NIfTI's RAS and NRRD's patient spaces put
 superior on +z; Blender's VDBs are z-up); STL files are z-up (3D printing's convention). Other
-meshes and point clouds (.obj .ply .off .xyz) have no convention: the coordinate axis nearest
-to the largest part's longest principal axis is up, which stands statues, busts and figures
-upright (moai, Max Planck, armadillo, bunny, camel: its neck). Limits: the sign is not guessed
-(+axis is up); flat things (plates, reliefs) stand on edge and long lying things (a dachshund,
-a tool) stand on end: give --up x|y|z for them.
+meshes and point clouds (.obj .ply .off .xyz) have no convention: the axis of the longest side
+of the largest part's bounding box is up, since statues, busts and standing figures are taller
+than wide; sides within 10 % of the longest tie and y wins a tie, since such files are mostly
+y-up (this stands the moai, Max Planck, the armadillo, the bunny and the camel, whose body is
+as long as it is tall; its area-weighted longest principal axis lies along the body, which is
+why the principal axes are not used). Limits: the sign is not guessed (+axis is up); flat
+things (plates, reliefs) stand on edge, long lying things (a dachshund, a tool) stand on end,
+and a z-up mesh with a y side near its longest gets y: give --up x|y|z for them.
 
 Exposure: Workbench uses its studio light; Eevee and Cycles three sun lights fixed to the
 camera and a dim world, Standard view transform, so the grey surface renders at about half
@@ -192,39 +195,31 @@ def largest_part(vertices, triangles):
 
 
 def framed_points(result):
-    """(points to frame on, triangles of the largest part or None): the largest part of the
-    isosurface, or every ridge point and umbilic when there is no surface."""
+    """(points to frame on, whether they are the surface's): the vertices of the largest part
+    of the isosurface, or every ridge point and umbilic when there is no surface."""
     import numpy as np
     v, t = result.surface_vertices, result.surface_triangles
     if len(v) and len(t):
-        part_v, part_t = largest_part(np.asarray(v, np.float64), np.asarray(t, np.int64))
-        return part_v, (np.asarray(v, np.float64), part_t)
+        return largest_part(np.asarray(v, np.float64), np.asarray(t, np.int64))[0], True
     pts = [np.asarray(result.points, np.float64).reshape(-1, 3),
            np.asarray(result.umbilic_position, np.float64).reshape(-1, 3)]
     pts = np.concatenate(pts)
     if len(pts) == 0:
         raise BatchError("nothing was extracted: no ridges and no surface to frame")
-    return pts, None
+    return pts, False
 
 
-def principal_up(surface):
-    """The coordinate axis nearest to the longest principal axis of a surface (area-weighted
-    triangle centroids) or point set."""
+def longest_side_up(points):
+    """The axis of the longest side of the points' bounding box; sides within 10 % of it tie,
+    and y wins a tie (meshes without a convention are mostly y-up: the Stanford and CGAL
+    scans, Blender's OBJ and PLY exports)."""
     import numpy as np
-    if isinstance(surface, tuple):
-        v, t = surface
-        p = v[t]
-        w = 0.5 * np.linalg.norm(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=1)
-        c = p.mean(axis=1)
-    else:
-        c, w = surface, np.ones(len(surface))
-    w = w / max(w.sum(), 1e-300)
-    d = c - (w[:, None] * c).sum(0)
-    _, vectors = np.linalg.eigh((w[:, None] * d).T @ d)
-    return "xyz"[int(np.argmax(np.abs(vectors[:, -1])))]
+    sides = points.max(0) - points.min(0)
+    tied = sides >= 0.9 * sides.max()
+    return "y" if tied[1] else "xyz"[int(np.argmax(sides))]
 
 
-def up_axis(args, surface):
+def up_axis(args, points):
     """--up, or by the rule in the module's docstring."""
     if args.up != "auto":
         return args.up, "given"
@@ -235,7 +230,7 @@ def up_axis(args, surface):
         return "z", "volume"
     if name.endswith(".stl"):
         return "z", "STL"
-    return principal_up(surface), "principal axis"
+    return longest_side_up(points), "longest side"
 
 
 # --- Camera ----------------------------------------------------------------------------------
@@ -681,8 +676,8 @@ def run(argv):
     if surface_material is not None:
         surface_material.diffuse_color = SURFACE_GREY
 
-    points, surface = framed_points(result)
-    up, why = up_axis(args, surface if surface is not None else points)
+    points, on_surface = framed_points(result)
+    up, why = up_axis(args, points)
     cam = add_camera(bpy, scene)
     add_lights(bpy, scene, cam)
     add_world(bpy, scene)
@@ -704,7 +699,7 @@ def run(argv):
         if legend is not None:
             legend.draw(bpy, path)
     framed = (f"{len(points)} of {len(result.surface_vertices)} surface vertices"
-              if surface is not None else "the ridges (no surface)")
+              if on_surface else "the ridges (no surface)")
     key = f"legend: {', '.join(label for label, _ in keys)}; " if keys else ""
     print(f"ridges batch: {result.ridge_count} ridges, {len(result.umbilic_position)} umbilics; "
           f"up {up} ({why}); framed on {framed}; {key}extraction {extract_seconds:.1f} s, "

@@ -15,7 +15,8 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 DATA = os.path.join(ROOT, "..", "shared", "data")
-SIZE = ["--width", "800", "--height", "600"]
+# Every picture is framed on its largest part, stood up by --up auto and keyed.
+SIZE = ["--width", "800", "--height", "600", "--legend"]
 
 # name: (title, batch.py arguments, needs shared data)
 CASES = {
@@ -36,9 +37,9 @@ CASES = {
                ["{data}/volumes/walnut.nhdr", "--iso", "4000", "--thickness", "0.0012",
                 "--view", "215", "20"], True),
     "camel": ("Camel mesh, defaults: the fitted field at the mesh's own feature scale keeps the "
-              "legs (paper Fig. 9)", ["{data}/meshes/camel.off", "--up", "y"], True),
+              "legs (paper Fig. 9)", ["{data}/meshes/camel.off"], True),
     "moai": ("Moai mesh, defaults (paper Fig. 9)",
-             ["{data}/meshes/moai.off", "--up", "y", "--view", "20", "10"], True),
+             ["{data}/meshes/moai.off", "--view", "20", "10"], True),
     "screwdriver": ("Screwdriver mesh, defaults (paper Fig. 9)",
                     ["{data}/meshes/screwdriver.off"], True),
 }

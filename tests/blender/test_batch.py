@@ -238,7 +238,7 @@ class FigureTest(unittest.TestCase):
             mesh = os.path.join(tmp, "statue.off")
             write_ellipsoid_off(mesh, (0.6, 1.5, 0.9))  # longest along y, as a y-up scan
             standing, out = self.render(tmp, "auto", [mesh])
-            self.assertIn("up y (principal axis)", out)
+            self.assertIn("up y (longest side)", out)
             lying, _ = self.render(tmp, "z", [mesh, "--up", "z"])
         left, top, right, bottom = alpha_box(standing)
         self.assertGreater(bottom - top, 1.4 * (right - left), "auto: not standing")
