@@ -160,9 +160,10 @@ def clear_scene(bpy):
 # --- What to frame ----------------------------------------------------------------------------
 
 def vertex_components(triangles, n_vertices):
-    """Component label of every vertex (connected through triangle edges): union-find with
-    hooking of roots onto smaller roots and path halving until every vertex points at its
-    root, vectorised over all edges at once."""
+    """Component label of every vertex (connected through triangle edges): union-find,
+    vectorised over all edges at once: hook the larger root of each edge onto the smaller,
+    then jump pointers until every vertex points at its root; repeat until no edge joins two
+    roots."""
     import numpy as np
     parent = np.arange(n_vertices)
     a = np.concatenate([triangles[:, 0], triangles[:, 1], triangles[:, 2]])
@@ -182,7 +183,7 @@ def vertex_components(triangles, n_vertices):
 
 
 def largest_part(vertices, triangles):
-    """(vertices, triangles) of the connected part of the surface with the largest area."""
+    """The vertices of the connected part of the surface with the largest area."""
     import numpy as np
     label = vertex_components(triangles, len(vertices))
     tri_label = label[triangles[:, 0]]
@@ -190,8 +191,7 @@ def largest_part(vertices, triangles):
     area = 0.5 * np.linalg.norm(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=1)
     roots, inverse = np.unique(tri_label, return_inverse=True)
     biggest = roots[np.argmax(np.bincount(inverse, weights=area))]
-    keep = tri_label == biggest
-    return vertices[label == biggest], triangles[keep]
+    return vertices[label == biggest]
 
 
 def framed_points(result):
@@ -200,7 +200,7 @@ def framed_points(result):
     import numpy as np
     v, t = result.surface_vertices, result.surface_triangles
     if len(v) and len(t):
-        return largest_part(np.asarray(v, np.float64), np.asarray(t, np.int64))[0], True
+        return largest_part(np.asarray(v, np.float64), np.asarray(t, np.int64)), True
     pts = [np.asarray(result.points, np.float64).reshape(-1, 3),
            np.asarray(result.umbilic_position, np.float64).reshape(-1, 3)]
     pts = np.concatenate(pts)
@@ -271,8 +271,8 @@ def projected_box(points, centre, basis, distance):
 
 
 def fit_view(points, basis, tangents, fill):
-    """(centre, distance, shift_x, shift_y, larger half tangent): the camera distance at which
-    the points' projection spans `fill` of the frame, centred by the lens shift (the view
+    """(centre, distance): the camera distance from the points' bounding box centre at which
+    their projection spans `fill` of the frame once the lens shift centres it (so the view
     direction stays as asked)."""
     import numpy as np
     lo, hi = points.min(0), points.max(0)
@@ -289,10 +289,7 @@ def fit_view(points, basis, tangents, fill):
         if abs(new - distance) < 1e-4 * distance:
             break
         distance = new
-    bmin, bmax, _ = projected_box(points, centre, basis, distance)
-    mid = (bmin + bmax) / 2
-    larger = float(half.max())
-    return centre, distance, mid[0] / (2 * larger), mid[1] / (2 * larger)
+    return centre, distance
 
 
 def point_camera(cam, centre, distance, basis, shift):
@@ -307,57 +304,60 @@ def point_camera(cam, centre, distance, basis, shift):
     cam.data.shift_x, cam.data.shift_y = shift
 
 
-def model_extent(collection):
+def model_extent(result):
     """Centre and radius of everything drawn, for the clipping range."""
     import numpy as np
-    pts = []
-    for o in collection.objects:
-        if o.type == "MESH" and len(o.data.vertices):
-            co = np.empty(3 * len(o.data.vertices))
-            o.data.vertices.foreach_get("co", co)
-            pts.append(co.reshape(-1, 3))
-        elif o.type == "CURVE":
-            for s in o.data.splines:
-                co = np.empty(4 * len(s.points))
-                s.points.foreach_get("co", co)
-                pts.append(co.reshape(-1, 4)[:, :3])
-    pts = np.concatenate(pts) if pts else np.zeros((1, 3))
-    lo, hi = pts.min(0), pts.max(0)
+    pts = np.concatenate([np.asarray(a, np.float64).reshape(-1, 3) for a in (
+        result.points, result.umbilic_position, result.surface_vertices)] + [np.zeros((0, 3))])
+    lo, hi = (pts.min(0), pts.max(0)) if len(pts) else (np.zeros(3), np.zeros(3))
     return (lo + hi) / 2, float(np.linalg.norm(hi - lo)) / 2
 
 
 class Framing:
     """The camera for each frame: one distance for all (a turntable does not zoom), each
-    frame's own lens shift."""
+    frame's own lens shift. A strip at the left or right can be kept free (for the key)."""
 
     def __init__(self, cam, points, up_name, args, extent):
-        self.cam, self.points, self.up, self.args = cam, points, up_name, args
+        self.cam, self.points, self.args = cam, points, args
         self.tangents = half_tangents(cam.data, args.width, args.height)
         views = [(args.view[0] + 360.0 * i / max(args.turntable, 1), args.view[1])
                  for i in range(max(args.turntable, 1))]
         self.bases = [view_basis(up_name, *v) for v in views]
-        fits = [fit_view(points, b, self.tangents, args.fill) for b in self.bases]
+        self.extent = extent
+        self.keep_free()
+
+    def keep_free(self, left=0, right=0, top=0, bottom=0):
+        """Frames the model in the picture less strips of these widths in pixels."""
+        w, h = self.args.width, self.args.height
+        tx, ty = self.tangents
+        region = (tx * (w - left - right) / w, ty * (h - top - bottom) / h)
+        # Where the region's centre lies in image-plane coordinates, from the frame's centre.
+        self.region_offset = (tx * (left - right) / w, ty * (bottom - top) / h)
+        fits = [fit_view(self.points, b, region, self.args.fill) for b in self.bases]
         self.centre = fits[0][0]
         self.distance = max(f[1] for f in fits)
-        far_centre, far_radius = extent
+        far_centre, far_radius = self.extent
         reach = self.distance + float(((far_centre - self.centre) ** 2).sum()) ** 0.5 + far_radius
-        cam.data.clip_start, cam.data.clip_end = self.distance / 1000, 2 * reach
+        self.cam.data.clip_start, self.cam.data.clip_end = self.distance / 1000, 2 * reach
+
+    def frame_centre(self, frame):
+        """The frame's centre in image-plane coordinates: the framed points' projection is
+        centred on the free region."""
+        bmin, bmax, _ = projected_box(self.points, self.centre, self.bases[frame], self.distance)
+        return (bmin + bmax) / 2 - self.region_offset
 
     def place(self, frame):
-        """Points the camera for frame `frame` (0-based)."""
-        basis = self.bases[frame]
-        bmin, bmax, _ = projected_box(self.points, self.centre, basis, self.distance)
-        larger = max(self.tangents)
-        shift = tuple(float(v) for v in (bmin + bmax) / 2 / (2 * larger))
-        point_camera(self.cam, self.centre, self.distance, basis, shift)
+        """Points the camera for frame `frame` (0-based), centred by the lens shift (in units
+        of the frame's longer side)."""
+        shift = self.frame_centre(frame) / (2 * max(self.tangents))
+        point_camera(self.cam, self.centre, self.distance, self.bases[frame],
+                     tuple(float(v) for v in shift))
 
     def pixels(self, points, frame):
         """Pixel (column, row from the top) of each point in frame `frame`."""
         import numpy as np
-        basis = self.bases[frame]
-        bmin, bmax, _ = projected_box(self.points, self.centre, basis, self.distance)
-        offset = (bmin + bmax) / 2
-        direction, right, up = basis
+        offset = self.frame_centre(frame)
+        direction, right, up = self.bases[frame]
         d = points - self.centre
         depth = np.maximum(self.distance - d @ direction, 1e-12)
         x = ((d @ right) / depth - offset[0]) / self.tangents[0]
@@ -553,14 +553,14 @@ def legend_card(legend, unit):
     return over(crop, card)
 
 
-def emptiest_corner(occupied, size, margin):
-    """(row, column) of the top left of the corner rectangle of `size` that covers the fewest
-    occupied pixels; top left wins ties, then top right, bottom left, bottom right."""
+def corner_overlaps(occupied, size, margin):
+    """{(row, column) of a corner rectangle's top left: occupied pixels it covers}, top left
+    first, then top right, bottom left, bottom right."""
     h, w = occupied.shape
     ch, cw = size
     corners = [(margin, margin), (margin, w - cw - margin), (h - ch - margin, margin),
                (h - ch - margin, w - cw - margin)]
-    return min(corners, key=lambda c: occupied[c[0]:c[0] + ch, c[1]:c[1] + cw].sum())
+    return {c: int(occupied[c[0]:c[0] + ch, c[1]:c[1] + cw].sum()) for c in corners}
 
 
 def occupancy(framing, points, frames):
@@ -574,24 +574,42 @@ def occupancy(framing, points, frames):
     return hit
 
 
+def key_card(bpy, keys, width, height):
+    """(the key as an RGBA card, its text size in pixels)."""
+    if not keys:
+        raise BatchError("--legend: nothing is shown to make a key of")
+    fd, path = tempfile.mkstemp(suffix=".png", prefix="ridges-legend-")
+    os.close(fd)
+    try:
+        unit = render_legend(bpy, keys, width, height, path)
+        return legend_card(read_rgba(bpy, path), unit), unit
+    finally:
+        os.remove(path)
+
+
 class Legend:
-    """The key, placed once for all frames in the corner the model leaves emptiest."""
+    """The key, placed once for all frames in the corner the model leaves emptiest; when even
+    that corner hides part of the model, the model is framed beside the key instead."""
 
     def __init__(self, bpy, keys, framing, drawn_points, frames):
-        if not keys:
-            raise BatchError("--legend: nothing is shown to make a key of")
-        fd, path = tempfile.mkstemp(suffix=".png", prefix="ridges-legend-")
-        os.close(fd)
-        try:
-            unit = render_legend(bpy, keys, framing.args.width, framing.args.height, path)
-            self.card = legend_card(read_rgba(bpy, path), unit)
-        finally:
-            os.remove(path)
-        occupied = occupancy(framing, drawn_points, frames)
-        size = self.card.shape[:2]
-        if size[0] > occupied.shape[0] or size[1] > occupied.shape[1]:
+        self.card, unit = key_card(bpy, keys, framing.args.width, framing.args.height)
+        size, margin = self.card.shape[:2], max(2, unit // 2)
+        if size[0] + 2 * margin > framing.args.height or size[1] + 2 * margin > framing.args.width:
             raise BatchError("--legend: the picture is too small for the key")
-        self.corner = emptiest_corner(occupied, size, max(2, unit // 2))
+        overlaps = corner_overlaps(occupancy(framing, drawn_points, frames), size, margin)
+        self.corner = min(overlaps, key=overlaps.get)
+        if overlaps[self.corner] > 0.01 * size[0] * size[1]:
+            # A strip beside or above/below the key, whichever leaves the model larger.
+            row, col = self.corner
+            side = {"left" if col == margin else "right": size[1] + 2 * margin}
+            level = {"top" if row == margin else "bottom": size[0] + 2 * margin}
+            distances = []
+            for strip in (side, level):
+                framing.keep_free(**strip)
+                distances.append(framing.distance)
+            framing.keep_free(**(side if distances[0] < distances[1] else level))
+            overlaps = corner_overlaps(occupancy(framing, drawn_points, frames), size, margin)
+            self.corner = min(overlaps, key=overlaps.get)
 
     def draw(self, bpy, path):
         picture = read_rgba(bpy, path)
@@ -682,7 +700,7 @@ def run(argv):
     add_lights(bpy, scene, cam)
     add_world(bpy, scene)
     set_engine(scene, args)
-    framing = Framing(cam, points, up, args, model_extent(collection))
+    framing = Framing(cam, points, up, args, model_extent(result))
     paths = output_paths(args, out)
     legend, keys = None, []
     if args.legend:
