@@ -15,7 +15,8 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 DATA = os.path.join(ROOT, "..", "shared", "data")
-SIZE = ["--width", "800", "--height", "600"]
+# Every picture is framed on its largest part, stood up by --up auto and keyed.
+SIZE = ["--width", "800", "--height", "600", "--legend"]
 
 # name: (title, batch.py arguments, needs shared data)
 CASES = {
@@ -36,9 +37,9 @@ CASES = {
                ["{data}/volumes/walnut.nhdr", "--iso", "4000", "--thickness", "0.0012",
                 "--view", "215", "20"], True),
     "camel": ("Camel mesh, defaults: the fitted field at the mesh's own feature scale keeps the "
-              "legs (paper Fig. 9)", ["{data}/meshes/camel.off", "--up", "y"], True),
+              "legs (paper Fig. 9)", ["{data}/meshes/camel.off"], True),
     "moai": ("Moai mesh, defaults (paper Fig. 9)",
-             ["{data}/meshes/moai.off", "--up", "y", "--view", "20", "10"], True),
+             ["{data}/meshes/moai.off", "--view", "20", "10"], True),
     "screwdriver": ("Screwdriver mesh, defaults (paper Fig. 9)",
                     ["{data}/meshes/screwdriver.off"], True),
 }
@@ -77,10 +78,13 @@ def main():
                       f"{summary}; whole command {seconds:.1f} s on a 2-core VM.\n")
     with open(readme, "w") as f:
         f.write("# Gallery\n\nMade by `python3 docs/gallery/make_gallery.py` (after the build) "
-                "with `addon/batch.py` in headless Blender 3.4, Workbench engine. Max ridges "
-                "are blue, min ridges red, hyperbolic ridges green (max) and yellow (min), "
-                "crests thicker, umbilics green spheres. Each picture's result JSON is written "
-                "beside it by the command (not kept here).\n\n")
+                "with `addon/batch.py` in headless Blender 3.4, Workbench engine. Each picture "
+                "is framed on the largest connected part of its isosurface (stray bits, a "
+                "headrest or a holder, are drawn but do not widen the framing), stood up by "
+                "`--up auto` and keyed by `--legend`: max ridges are blue, min ridges red, "
+                "hyperbolic ridges green (max) and yellow (min), crests thicker, umbilics green "
+                "spheres. Each picture's result JSON is written beside it by the command (not "
+                "kept here).\n\n")
         for name in CASES:
             if name in rows:
                 f.write(rows[name] + "\n")
