@@ -448,15 +448,19 @@ def set_engine(scene, args):
 
 def shown_keys(collection, styles, ridge_types, type_key):
     """[(label, linear RGB)] of the ridge types drawn in the picture, and the umbilics."""
+    import bpy
+    depsgraph = bpy.context.evaluated_depsgraph_get()
     drawn = {}
     for obj in collection.objects:
         kind = obj.get(type_key)
-        if obj.hide_render:
+        if obj.hide_render or (kind not in ridge_types and kind != "umbilics"):
             continue
-        if kind in ridge_types and len(obj.data.splines):
+        # What the filters leave is the evaluated geometry (Geometry Nodes), not the data.
+        evaluated = obj.evaluated_get(depsgraph)
+        mesh = evaluated.to_mesh()
+        if mesh is not None and len(mesh.vertices):
             drawn[kind] = True
-        elif kind == "umbilics" and len(obj.data.vertices):
-            drawn[kind] = True
+        evaluated.to_mesh_clear()
     return [(k.replace("-", " ") if k != "umbilics" else "umbilic", styles.COLOURS[k])
             for k in (*ridge_types, "umbilics") if k in drawn]
 
