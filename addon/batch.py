@@ -435,13 +435,18 @@ def set_engine(scene, args):
         scene.cycles.samples = args.samples
         scene.cycles.use_denoising = False
         scene.cycles.device = "CPU"
-    # Standard keeps the ridge colours as the panel shows them; the lights are set for it.
-    scene.view_settings.view_transform = "Standard"
+    standard_view(scene)
+
+
+def standard_view(scene):
+    """Standard keeps the ridge colours as the panel shows them; the lights are set for it."""
+    v = scene.view_settings
+    v.view_transform = "Standard"
+    v.exposure, v.gamma = 0.0, 1.0
     try:
-        scene.view_settings.look = "None"
+        v.look = "None"
     except TypeError:  # looks are named per view transform in 4.x
         pass
-    scene.view_settings.exposure, scene.view_settings.gamma = 0.0, 1.0
 
 
 # --- Legend -----------------------------------------------------------------------------------
@@ -478,7 +483,7 @@ def render_legend(bpy, keys, width, height, path):
     r.image_settings.file_format, r.image_settings.color_mode = "PNG", "RGBA"
     scene.display.shading.light, scene.display.shading.color_type = "FLAT", "MATERIAL"
     scene.display.render_aa = "16"
-    scene.view_settings.view_transform, scene.view_settings.look = "Standard", "None"
+    standard_view(scene)
     # One Blender unit is one pixel: the orthographic camera spans the longer side.
     cam = bpy.data.objects.new("Ridges legend camera", bpy.data.cameras.new("Ridges legend"))
     cam.data.type, cam.data.ortho_scale = "ORTHO", max(width, height)
@@ -486,6 +491,8 @@ def render_legend(bpy, keys, width, height, path):
     scene.collection.objects.link(cam)
     scene.camera = cam
     unit = max(11, round(min(width, height) / 30))  # text size in pixels
+    if unit * (1.5 * len(keys) + 0.5) > height or unit * 12 > width:
+        raise BatchError("--legend: the picture is too small for the key")
     ink = flat_material(bpy, "Ridges legend ink", (0.02, 0.02, 0.02))
     for i, (label, rgb) in enumerate(keys):
         base = height - unit * (1.5 * i + 1.2)
@@ -547,7 +554,8 @@ def legend_card(legend, unit):
     import numpy as np
     ys, xs = np.nonzero(legend[..., 3] > 0.01)
     pad = max(2, unit // 2)
-    crop = legend[max(ys.min() - pad, 0):ys.max() + pad + 1, max(xs.min() - pad, 0):xs.max() + pad + 1]
+    crop = legend[max(ys.min() - pad, 0):ys.max() + pad + 1,
+                  max(xs.min() - pad, 0):xs.max() + pad + 1]
     card = np.empty_like(crop)
     card[...] = (0.97, 0.97, 0.97, 0.85)
     return over(crop, card)
