@@ -79,8 +79,8 @@ def main():
     with open(readme, "w") as f:
         f.write("# Gallery\n\nMade by `python3 docs/gallery/make_gallery.py` (after the build) "
                 "with `addon/batch.py` in headless Blender 3.4, Workbench engine. Each picture "
-                "is framed on the largest connected part of its isosurface (stray bits, a "
-                "headrest or a holder, are drawn but do not widen the framing), stood up by "
+                "is framed on the largest connected part of its isosurface (stray bits and the "
+                "CT head's headrest are drawn but do not widen the framing), stood up by "
                 "`--up auto` and keyed by `--legend`: max ridges are blue, min ridges red, "
                 "hyperbolic ridges green (max) and yellow (min), crests thicker, umbilics green "
                 "spheres. Each picture's result JSON is written beside it by the command (not "
