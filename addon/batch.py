@@ -731,7 +731,11 @@ def run(argv):
     framed = (f"{len(points)} of {len(result.surface_vertices)} surface vertices"
               if on_surface else "the ridges (no surface)")
     key = f"legend: {', '.join(label for label, _ in keys)}; " if keys else ""
-    print(f"ridges batch: {result.ridge_count} ridges, {len(result.umbilic_position)} umbilics; "
+    filters = scene.ridges.filters()
+    shown = (f"{int(result_mod.kept_ridges(result, filters).sum())} of {result.ridge_count} "
+             f"ridges and {int(result_mod.kept_umbilics(result, filters).sum())} of "
+             f"{len(result.umbilic_position)} umbilics shown")
+    print(f"ridges batch: {shown}; "
           f"up {up} ({why}); framed on {framed}; {key}extraction {extract_seconds:.1f} s, "
           f"rendering {time.perf_counter() - t1:.1f} s; wrote {', '.join(paths)} and {json_path}",
           flush=True)

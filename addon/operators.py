@@ -6,7 +6,7 @@ import bpy
 from bpy.props import FloatVectorProperty, StringProperty
 
 from . import bindings, native_library, preferences, scene_result, sources
-from .result import unnormalised
+from .result import kept_ridges, kept_umbilics, unnormalised
 
 POLL_SECONDS = 0.1
 
@@ -20,9 +20,13 @@ def _add_result(context, started, result):
                               s.thickness, s.show_umbilics, started.source_object())
 
 
-def _summary(result):
-    return (f"Ridges: {result.ridge_count} ridges ({len(result.points)} points), "
-            f"{len(result.umbilic_position)} umbilics")
+def _summary(result, filters):
+    """What the user sees and what the filters hide (the CLI drops below-confidence ridges from
+    its output; here they stay, hidden, for the live filters)."""
+    ridges = int(kept_ridges(result, filters).sum())
+    umbilics = int(kept_umbilics(result, filters).sum())
+    return (f"Ridges: {ridges} ridges and {umbilics} umbilics shown, of {result.ridge_count} "
+            f"and {len(result.umbilic_position)} ({len(result.points)} points)")
 
 
 class RIDGES_OT_extract(bpy.types.Operator):
@@ -90,7 +94,7 @@ class RIDGES_OT_extract(bpy.types.Operator):
                 self.report({"WARNING"}, f"Ridges: no ridges and no umbilics found{why}")
                 return {"FINISHED"}
             _add_result(context, started, result)
-            self.report({"INFO"}, _summary(result))
+            self.report({"INFO"}, _summary(result, context.scene.ridges.filters()))
             return {"FINISHED"}
         except Exception as e:  # never let an exception escape into Blender
             self.report({"ERROR"}, f"Ridges: {e}")
