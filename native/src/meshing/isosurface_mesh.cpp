@@ -16,8 +16,13 @@ SurfaceMesh isosurface_mesh(const Surface& surface, const SurfaceCells& cells, d
   const Box domain = f.domain();
   auto grid = openvdb::FloatGrid::create(static_cast<float>(2 * spacing));
   auto acc = grid->getAccessor();
+  // Negative inside, as OpenVDB's level sets (and its outward winding) expect, for either
+  // interior side.
+  const double inside = surface.interior == Interior::Above ? -1.0 : 1.0;
   // Lattice (i, j, k) sits at domain.lo + h (i, j, k); each retained cell's lattice points and a
-  // one-point margin are sampled once.
+  // one-point margin are sampled once. Points beyond the domain are outside: a surface the
+  // domain cuts (a scan's neck) closes there, instead of wherever the flood fill's signs meet,
+  // and that cap is dropped below.
   for (const Index3& cell : cells.retained) {
     int lo[3], hi[3];
     for (int a = 0; a < 3; ++a) {
@@ -32,8 +37,9 @@ SurfaceMesh isosurface_mesh(const Surface& surface, const SurfaceCells& cells, d
           const openvdb::Coord c(i, j, k);
           if (acc.isValueOn(c)) continue;
           Vec3 p = domain.lo + spacing * Vec3{double(i), double(j), double(k)};
-          if (!domain.contains(p)) continue;
-          acc.setValue(c, static_cast<float>(f.value(p) - surface.iso));
+          acc.setValue(c, domain.contains(p)
+                              ? static_cast<float>(inside * (f.value(p) - surface.iso))
+                              : static_cast<float>(spacing));
         }
   }
   // Unsampled space takes the sign of its sampled neighbours, so only the true surface meshes.
@@ -43,21 +49,26 @@ SurfaceMesh isosurface_mesh(const Surface& surface, const SurfaceCells& cells, d
   std::vector<openvdb::Vec3I> tris;
   std::vector<openvdb::Vec4I> quads;
   openvdb::tools::volumeToMesh(*grid, points, tris, quads, 0.0);
+  // Vertices of the true surface lie within a lattice step of it; the cap at the domain's
+  // boundary does not, and its projections would land far away (long shards).
   SurfaceMesh out;
-  out.vertices.reserve(points.size());
-  for (const openvdb::Vec3s& p : points) {
-    const Vec3 x = domain.lo + spacing * Vec3{p.x(), p.y(), p.z()};
+  std::vector<int> index(points.size(), -1);
+  for (std::size_t v = 0; v < points.size(); ++v) {
+    const Vec3 x = domain.lo + spacing * Vec3{points[v].x(), points[v].y(), points[v].z()};
     const ProjectionResult r = try_project_to_surface(surface, x);
-    out.vertices.push_back(r.point ? *r.point : x);
+    if (!r.point || norm(*r.point - x) > 1.5 * spacing) continue;
+    index[v] = static_cast<int>(out.vertices.size());
+    out.vertices.push_back(*r.point);
   }
-  for (const openvdb::Vec3I& t : tris)
-    out.triangles.push_back(
-        {static_cast<int>(t[0]), static_cast<int>(t[1]), static_cast<int>(t[2])});
+  // OpenVDB winds a level set's polygons inward (normals toward negative values): reversed.
+  auto add = [&](unsigned a, unsigned b, unsigned c) {
+    if (index[a] >= 0 && index[b] >= 0 && index[c] >= 0)
+      out.triangles.push_back({index[a], index[c], index[b]});
+  };
+  for (const openvdb::Vec3I& t : tris) add(t[0], t[1], t[2]);
   for (const openvdb::Vec4I& q : quads) {
-    out.triangles.push_back(
-        {static_cast<int>(q[0]), static_cast<int>(q[1]), static_cast<int>(q[2])});
-    out.triangles.push_back(
-        {static_cast<int>(q[0]), static_cast<int>(q[2]), static_cast<int>(q[3])});
+    add(q[0], q[1], q[2]);
+    add(q[0], q[2], q[3]);
   }
   return out;
 }

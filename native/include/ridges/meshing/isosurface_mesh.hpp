@@ -17,7 +17,8 @@ struct SurfaceMesh {
 };
 
 // Samples f - iso at `spacing` over `cells` (the extraction's surface cells), meshes the zero
-// level, and projects every vertex onto the surface (Newton).
+// level with outward winding, and projects every vertex onto the surface (Newton). Where the
+// domain cuts the surface, the mesh ends open at the boundary.
 SurfaceMesh isosurface_mesh(const Surface& surface, const SurfaceCells& cells, double spacing);
 
 }  // namespace ridges
