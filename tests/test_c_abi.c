@@ -250,6 +250,38 @@ static void test_cancel(void) {
   ridges_job_free(job);
 }
 
+/* A handle after ridges_job_free is refused, never dereferenced: every call answers with an
+ * error and a second free is ignored (the handles are tokens that are never reused). */
+static void test_freed_handle(void) {
+  const double box[6] = {-3, 3, -3, 3, -3, 3};
+  ridges_job* job = NULL;
+  CHECK(ridges_job_start_polynomial("x^2/9+y^2/4+z^2-1", box, NULL, &job) == RIDGES_OK);
+  CHECK(ridges_job_wait(job) == RIDGES_JOB_DONE);
+  ridges_job_free(job);
+  double progress = -1;
+  CHECK(ridges_job_poll(job, &progress, NULL, 0) == -1);
+  CHECK(ridges_job_wait(job) == -1);
+  ridges_job_cancel(job);
+  CHECK(strstr(ridges_job_error(job), "not a live job handle") != NULL);
+  ridges_counts n;
+  CHECK(ridges_job_counts(job, &n) == RIDGES_ERROR);
+  CHECK(strstr(ridges_last_error(), "not a live job handle") != NULL);
+  CHECK(ridges_job_notice(job, 0) == NULL);
+  CHECK(ridges_job_write_json(job, "x.json") == RIDGES_ERROR);
+  ridges_job_free(job); /* twice: ignored */
+  CHECK(strstr(ridges_last_error(), "not a live job handle") != NULL);
+  /* A pointer that never was a handle. */
+  int not_a_job = 0;
+  CHECK(ridges_job_wait((ridges_job*)&not_a_job) == -1);
+  ridges_job_free((ridges_job*)&not_a_job);
+  /* A new job never gets the freed handle back. */
+  ridges_job* again = NULL;
+  CHECK(ridges_job_start_polynomial("x^2/9+y^2/4+z^2-1", box, NULL, &again) == RIDGES_OK);
+  CHECK(again != job);
+  CHECK(ridges_job_wait(job) == -1);
+  ridges_job_free(again);
+}
+
 static double now_seconds(void) {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -374,6 +406,7 @@ int main(void) {
   CHECK(strstr(ridges_last_error(), "point 1") != NULL);
 
   test_polynomial_job();
+  test_freed_handle();
   test_mesh_job_with_world_matrix();
   test_cancel();
   test_cancel_while_loading();

@@ -246,6 +246,29 @@ TEST(MeshFit, FeatureScaleAndNoiseDoNotTurnWithTheMesh) {
   }
 }
 
+// Each triangle repeated (once as it is, once reversed) counts once: the same closed fit, scale
+// and noise as the plain mesh, and a notice (repeats made the surface non-manifold, and a
+// million of them made the memory estimate "2.25e+04 GB").
+TEST(MeshFit, RepeatedTrianglesCountOnce) {
+  const TriangleMesh mesh = test::meshed_ellipsoid(3, 2, 1, 40);
+  TriangleMesh repeated = mesh;
+  for (std::size_t f = 0; f < mesh.faces.size(); f += 3) {
+    repeated.faces.insert(repeated.faces.end(), mesh.faces.begin() + f, mesh.faces.begin() + f + 3);
+    for (int k = 2; k >= 0; --k) repeated.faces.push_back(mesh.faces[f + k]);
+  }
+  const LoadedSource plain = mesh_to_surface(mesh, SourceSpec{});
+  const LoadedSource thrice = mesh_to_surface(repeated, SourceSpec{});
+  EXPECT_EQ(thrice.feature_scale, plain.feature_scale);
+  EXPECT_EQ(thrice.noise, plain.noise);
+  const std::string count = std::to_string(2 * mesh.faces.size() / 3);
+  bool noticed = false;
+  for (const std::string& n : thrice.notices) {
+    EXPECT_EQ(n.find("not manifold"), std::string::npos) << n;
+    noticed |= n == count + " repeated triangles were ignored";
+  }
+  EXPECT_TRUE(noticed);
+}
+
 // Blender's default cube: 8 vertices, 12 triangles. Its field rounds the edges at the feature
 // scale: each edge becomes a crest.
 TEST(MeshFit, CubeGivesTwelveEdgeCrests) {

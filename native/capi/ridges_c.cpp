@@ -1,8 +1,11 @@
 // The C ABI: every entry point catches everything, so no exception crosses into the caller.
 #include <algorithm>
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "job.hpp"
@@ -91,17 +94,61 @@ ridges::RunRequest request_from(const ridges_params& p, ridges::SourceSpec spec)
   return r;
 }
 
+// A job handle is a token, not a pointer: the table maps live tokens to their jobs, and tokens
+// are never reused, so a handle used after ridges_job_free (or freed twice) is refused with an
+// error instead of touching freed memory. A call in progress holds its job (shared_ptr), so a
+// free from another thread cannot destroy it under that call.
+using JobPtr = std::shared_ptr<ridges::capi::Job>;
+
+class JobTable {
+ public:
+  ridges_job* add(JobPtr job) {
+    std::lock_guard lock(mutex_);
+    next_ += kStride;
+    live_.emplace(next_, std::move(job));
+    return reinterpret_cast<ridges_job*>(next_);
+  }
+  JobPtr find(const ridges_job* handle) {
+    std::lock_guard lock(mutex_);
+    auto it = live_.find(reinterpret_cast<std::uintptr_t>(handle));
+    return it == live_.end() ? nullptr : it->second;
+  }
+  JobPtr take(const ridges_job* handle) {
+    std::lock_guard lock(mutex_);
+    auto it = live_.find(reinterpret_cast<std::uintptr_t>(handle));
+    if (it == live_.end()) return nullptr;
+    JobPtr job = std::move(it->second);
+    live_.erase(it);
+    return job;
+  }
+
+ private:
+  // Tokens look like aligned pointers (callers may keep them in pointer-typed slots).
+  static constexpr std::uintptr_t kStride = 16;
+  std::mutex mutex_;
+  std::unordered_map<std::uintptr_t, JobPtr> live_;
+  std::uintptr_t next_ = 0x100000;
+};
+
+JobTable& jobs() {
+  static JobTable* table = new JobTable;  // never destroyed: jobs may be freed at exit
+  return *table;
+}
+
+constexpr const char* kNotAJob =
+    "not a live job handle (freed already, or not from ridges_job_start_*)";
+
+JobPtr live_job(const ridges_job* handle) {
+  if (!handle) throw ridges::Error("null job");
+  JobPtr job = jobs().find(handle);
+  if (!job) throw ridges::Error(kNotAJob);
+  return job;
+}
+
 template <typename Build>
 int start_job(ridges_job** job, Build&& build);
 
-const ridges::RunResult& finished(const ridges_job* job);
-
 }  // namespace
-
-struct ridges_job {
-  explicit ridges_job(ridges::RunRequest r) : job(std::move(r)) {}
-  ridges::capi::Job job;
-};
 
 namespace {
 
@@ -115,19 +162,20 @@ int start_job(ridges_job** job, Build&& build) {
     ridges::RunRequest request;
     build(request);
     ridges::validate_run_request(request);  // before a thread starts
-    *job = new ridges_job(std::move(request));
+    *job = jobs().add(std::make_shared<ridges::capi::Job>(std::move(request)));
   });
 }
 
-const ridges::RunResult& finished(const ridges_job* job) {
-  if (!job) throw ridges::Error("null job");
-  switch (job->job.state()) {
+// The finished job's result; `held` keeps the job alive while the caller reads it.
+const ridges::RunResult& finished(const ridges_job* handle, JobPtr& held) {
+  held = live_job(handle);
+  switch (held->state()) {
     case ridges::capi::JobState::Running:
       throw ridges::Error("the job is still running");
     case ridges::capi::JobState::Done:
-      return *job->job.result();
+      return *held->result();
     default:
-      throw ridges::Error("the job has no result: " + job->job.error());
+      throw ridges::Error("the job has no result: " + held->error());
   }
 }
 
@@ -272,12 +320,13 @@ int ridges_job_start_polynomial(const char* polynomial, const double box[6],
   });
 }
 
-int ridges_job_poll(const ridges_job* job, double* progress, char* stage, size_t stage_size) {
+int ridges_job_poll(const ridges_job* handle, double* progress, char* stage, size_t stage_size) {
+  const JobPtr job = handle ? jobs().find(handle) : nullptr;
   if (!job) return -1;
   double fraction = 0;
   std::string name;
-  job->job.progress(fraction, name);
-  const int state = static_cast<int>(job->job.state());
+  job->progress(fraction, name);
+  const int state = static_cast<int>(job->state());
   if (progress) *progress = state == RIDGES_JOB_DONE ? 1.0 : fraction;
   if (stage && stage_size > 0) {
     const size_t n = std::min(name.size(), stage_size - 1);
@@ -287,25 +336,29 @@ int ridges_job_poll(const ridges_job* job, double* progress, char* stage, size_t
   return state;
 }
 
-void ridges_job_cancel(ridges_job* job) {
-  if (job) job->job.cancel();
+void ridges_job_cancel(ridges_job* handle) {
+  if (const JobPtr job = handle ? jobs().find(handle) : nullptr) job->cancel();
 }
 
-int ridges_job_wait(ridges_job* job) {
+int ridges_job_wait(ridges_job* handle) {
+  const JobPtr job = handle ? jobs().find(handle) : nullptr;
   if (!job) return -1;
-  return static_cast<int>(job->job.wait());
+  return static_cast<int>(job->wait());
 }
 
-const char* ridges_job_error(const ridges_job* job) {
-  if (!job) return "null job";
-  if (job->job.state() == ridges::capi::JobState::Running) return "";
-  return job->job.error().c_str();
+const char* ridges_job_error(const ridges_job* handle) {
+  if (!handle) return "null job";
+  const JobPtr job = jobs().find(handle);
+  if (!job) return kNotAJob;
+  if (job->state() == ridges::capi::JobState::Running) return "";
+  return job->error().c_str();  // owned by the job, which the table holds until it is freed
 }
 
 int ridges_job_counts(const ridges_job* job, ridges_counts* counts) {
   return guarded([&] {
     if (!counts) throw ridges::Error("null argument");
-    const ridges::RunResult& run = finished(job);
+    JobPtr held;
+    const ridges::RunResult& run = finished(job, held);
     ridges_counts c{};
     c.ridges = run.result.ridges.size();
     for (const ridges::Ridge& r : run.result.ridges) c.points += r.points.size();
@@ -321,7 +374,8 @@ int ridges_job_counts(const ridges_job* job, ridges_counts* counts) {
 
 int ridges_job_domain(const ridges_job* job, double box[6], double* diagonal) {
   return guarded([&] {
-    const ridges::Box& d = finished(job).domain;
+    JobPtr held;
+    const ridges::Box& d = finished(job, held).domain;
     if (box) {
       const double values[6] = {d.lo.x, d.hi.x, d.lo.y, d.hi.y, d.lo.z, d.hi.z};
       std::copy(values, values + 6, box);
@@ -333,7 +387,8 @@ int ridges_job_domain(const ridges_job* job, double box[6], double* diagonal) {
 int ridges_job_fetch(const ridges_job* job, const ridges_buffers* b) {
   return guarded([&] {
     if (!b) throw ridges::Error("null argument");
-    const ridges::RunResult& run = finished(job);
+    JobPtr held;
+    const ridges::RunResult& run = finished(job, held);
     std::size_t p = 0;
     for (std::size_t r = 0; r < run.result.ridges.size(); ++r) {
       const ridges::Ridge& ridge = run.result.ridges[r];
@@ -382,22 +437,30 @@ int ridges_job_fetch(const ridges_job* job, const ridges_buffers* b) {
   });
 }
 
-const char* ridges_job_notice(const ridges_job* job, size_t i) {
-  if (!job || job->job.state() != ridges::capi::JobState::Done) return nullptr;
-  const std::vector<std::string>& notices = job->job.result()->notices;
+const char* ridges_job_notice(const ridges_job* handle, size_t i) {
+  const JobPtr job = handle ? jobs().find(handle) : nullptr;
+  if (!job || job->state() != ridges::capi::JobState::Done) return nullptr;
+  const std::vector<std::string>& notices = job->result()->notices;
   return i < notices.size() ? notices[i].c_str() : nullptr;
 }
 
 int ridges_job_write_json(const ridges_job* job, const char* path) {
   return guarded([&] {
     if (!path) throw ridges::Error("null argument");
-    const ridges::RunResult& run = finished(job);
+    JobPtr held;
+    const ridges::RunResult& run = finished(job, held);
     ridges::write_text_file(path, ridges::run_result_json(run).dump(1) + "\n");
   });
 }
 
-void ridges_job_free(ridges_job* job) {
-  delete job;  // ~Job cancels and joins; it does not throw
+void ridges_job_free(ridges_job* handle) {
+  if (!handle) return;
+  JobPtr job = jobs().take(handle);
+  if (!job) {
+    last_error = kNotAJob;  // a second free, or a foreign pointer: refused, nothing touched
+    return;
+  }
+  job->cancel();  // a call still holding it (wait) returns; the last holder joins (~Job)
 }
 
 }  // extern "C"

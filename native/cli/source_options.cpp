@@ -35,6 +35,9 @@ void SourceOptions::add_to(CLI::App& command) {
   command.add_option("--smoothing", smoothing,
                      "Open meshes and point clouds: Gaussian passes (one voxel) on the distance "
                      "field (default 1 for meshes, 2 for point clouds; 0: none)");
+  command.add_option("--max-memory", max_memory,
+                     "Memory budget in GB: a source whose fields need more is refused before the "
+                     "work, with what to lower (default: 80 % of this machine's memory)");
   command.add_option("--degree", degree, "B-spline degree of grid sources (3..7)")
       ->capture_default_str();
   command.add_option("--raw-size", raw_size, "Raw volumes: NX NY NZ")->expected(3);
@@ -64,6 +67,7 @@ SourceSpec SourceOptions::spec() const {
   s.resolution = resolution;
   s.smoothing = smoothing;
   s.degree = degree;
+  s.max_memory = max_memory;
   if (!raw_size.empty()) s.raw.size = {raw_size[0], raw_size[1], raw_size[2]};
   s.raw.type = raw_type;
   if (!raw_spacing.empty()) s.raw.spacing = {raw_spacing[0], raw_spacing[1], raw_spacing[2]};

@@ -23,6 +23,7 @@ struct SourceOptions {
   double scale = SourceSpec{}.scale;
   int smoothing = SourceSpec{}.smoothing;  // -1: the source's default
   int degree = SourceSpec{}.degree;
+  double max_memory = 0;
   std::vector<int> raw_size;
   std::string raw_type;
   std::vector<double> raw_spacing, raw_origin;

@@ -5,6 +5,7 @@ import os
 import re
 import subprocess
 import tempfile
+import time
 import unittest
 
 CLI = os.environ.get("RIDGES_CLI", "build/bin/ridges")
@@ -288,6 +289,23 @@ class HostileInputTest(unittest.TestCase):
             path = self.write("whole." + ("ply" if kind == "bply" else kind), octahedron(kind))
             r = run("extract", path, "-o", os.path.join(self.tmp.name, "r.json"))
             self.assertEqual(r.returncode, 0, kind + ": " + r.stderr)
+
+    def test_memory_budget_refuses_up_front(self):
+        # --max-memory bounds every source's plan: a mesh, a point cloud and a raw volume that
+        # fit this machine are refused under a tiny budget, at once, naming the option.
+        mesh = self.write("octahedron.off", octahedron("off"))
+        points = self.write("points.xyz", "".join(
+            f"{math.cos(i):.6f} {math.sin(i):.6f} {((i % 13) - 6) / 6:.6f}\n"
+            for i in range(400)).encode())
+        raw = self.write("cube.raw", bytes(64 ** 3))
+        out = os.path.join(self.tmp.name, "r.json")
+        for args in ([mesh], [points], [raw, "--raw-size", "64", "64", "64", "--raw-type",
+                                          "uint8"]):
+            start = time.perf_counter()
+            self.assertRefused(["extract", *args, "--max-memory", "1e-6", "-o", out],
+                               "more than the memory budget (--max-memory")
+            self.assertLess(time.perf_counter() - start, 10, args[0])
+        self.assertRefused(["extract", mesh, "--max-memory", "-1", "-o", out], "max_memory = -1")
 
     def test_a_ply_without_faces_is_a_point_cloud(self):
         # assimp's validation step refuses meshes without faces: it must not be used.

@@ -45,9 +45,11 @@ RIDGES_API int ridges_probe_polynomial(const char* polynomial, const double box[
 /* ---- Extraction jobs (ABI version 4) ----------------------------------------------------
  * A job runs one extraction on a native thread of its own. Start it, poll it (or wait), then
  * fetch the result into buffers the caller allocated from ridges_job_counts, and free it.
- * A job handle may be used from any thread, but ridges_job_free must be the last call on it:
- * like free(), a handle used after it, or freed twice, is undefined behaviour (the caller owns
- * the handle's life; the Python bindings clear theirs on free). */
+ * A job handle may be used from any thread. It is a token, never reused: after
+ * ridges_job_free, the functions refuse it (RIDGES_ERROR with "not a live job handle" from
+ * ridges_last_error, -1 from poll and wait, NULL from notice) and a second free is ignored
+ * (it sets ridges_last_error); a free while another thread waits cancels the job and the wait
+ * returns. Strings a job returned stay valid until it is freed. */
 
 enum ridges_curvatures { RIDGES_MAX_RIDGES = 1, RIDGES_MIN_RIDGES = 2 };
 enum ridges_job_state {
@@ -185,7 +187,9 @@ RIDGES_API int ridges_job_fetch(const ridges_job* job, const ridges_buffers* buf
 RIDGES_API const char* ridges_job_notice(const ridges_job* job, size_t i);
 /* Writes the finished job's result as JSON (DESIGN.md section 6) to path. */
 RIDGES_API int ridges_job_write_json(const ridges_job* job, const char* path);
-/* Cancels if running, waits for the thread, releases everything. NULL is ignored. */
+/* Cancels if running, waits for the thread (or, when another thread is still in a call on
+ * the job, lets that call finish and release it), releases everything. NULL, a freed or a
+ * foreign handle are ignored. */
 RIDGES_API void ridges_job_free(ridges_job* job);
 
 #ifdef __cplusplus

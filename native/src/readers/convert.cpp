@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "memory_guard.hpp"
 #include "mesh_grids.hpp"
 #include "ridges/error.hpp"
 #include "ridges/readers/file_type.hpp"
@@ -25,6 +26,7 @@ std::vector<std::string> convert_to_vdb(const SourceSpec& in, const std::string&
   if (file_extension(output) != ".vdb") throw Error(output + ": the output must be a .vdb file");
   if (in.path.empty()) throw Error("convert needs an input file");
   if (!std::filesystem::exists(in.path)) throw Error(in.path + ": no such file");
+  const MemoryBudget budget(in.max_memory);
   MeshGrid g;
   switch (file_type(in.path)) {
     case FileType::Nrrd:

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "memory_guard.hpp"
 #include "ridges/error.hpp"
 #include "ridges/field/bspline_model_file.hpp"
 #include "ridges/field/polynomial_field.hpp"
@@ -55,6 +56,7 @@ LoadedSource volume_source(VolumeData&& v, const SourceSpec& spec, const std::st
 }  // namespace
 
 LoadedSource load_source(const SourceSpec& spec, const RunControl& control) {
+  const MemoryBudget budget(spec.max_memory);
   if (spec.iso && !std::isfinite(*spec.iso)) throw Error("the isovalue is not finite");
   const bool has_file = !spec.path.empty(), has_polynomial = !spec.polynomial.empty();
   if (has_file == has_polynomial)

@@ -36,20 +36,34 @@ double narrow_band_bytes(double area, double voxel, double band_voxels) {
 
 namespace {
 
+thread_local double budget_bytes = 0;  // 0: no --max-memory on this thread
+
 double usable_memory_bytes() {
-  return 0.8 * physical_memory_bytes();
+  return budget_bytes > 0 ? budget_bytes : 0.8 * physical_memory_bytes();
 }
 
 }  // namespace
+
+MemoryBudget::MemoryBudget(double gigabytes) : outer_(budget_bytes) {
+  if (gigabytes > 0) budget_bytes = gigabytes * 1024.0 * 1024 * 1024;
+}
+
+MemoryBudget::~MemoryBudget() {
+  budget_bytes = outer_;
+}
 
 bool fits_in_memory(double bytes) {
   return bytes <= usable_memory_bytes();
 }
 
 void check_memory(double bytes, const std::string& what, const std::string& remedy) {
-  if (!fits_in_memory(bytes))
-    throw Error(what + " needs about " + gigabytes(bytes) + ", more than this machine has (" +
-                gigabytes(usable_memory_bytes()) + " usable); " + remedy);
+  if (fits_in_memory(bytes)) return;
+  const std::string limit =
+      budget_bytes > 0
+          ? "more than the memory budget (--max-memory " + gigabytes(budget_bytes) + ")"
+          : "more than this machine has (" + gigabytes(usable_memory_bytes()) +
+                " usable; --max-memory sets another budget)";
+  throw Error(what + " needs about " + gigabytes(bytes) + ", " + limit + "; " + remedy);
 }
 
 }  // namespace ridges

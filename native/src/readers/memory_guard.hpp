@@ -5,8 +5,21 @@
 
 namespace ridges {
 
-// Whether `bytes` fit in 80 % of the machine's memory (for optional work that is skipped
-// rather than refused).
+// The memory a source may plan for, on this thread while the object lives (readers check on
+// the thread that loads): `gigabytes` (SourceSpec::max_memory, --max-memory), or when 0, 80 %
+// of the machine's memory. Nested budgets restore the outer one.
+class MemoryBudget {
+ public:
+  explicit MemoryBudget(double gigabytes);
+  ~MemoryBudget();
+  MemoryBudget(const MemoryBudget&) = delete;
+  MemoryBudget& operator=(const MemoryBudget&) = delete;
+
+ private:
+  double outer_;
+};
+
+// Whether `bytes` fit in the budget (for optional work that is skipped rather than refused).
 bool fits_in_memory(double bytes);
 
 // Throws ridges::Error unless fits_in_memory(bytes); `what` names the input, `remedy` the

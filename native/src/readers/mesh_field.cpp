@@ -2,9 +2,11 @@
 #include <openvdb/tools/MeshToVolume.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <set>
 
 #include "distance_smoothing.hpp"
 #include "fitted_field.hpp"
@@ -25,11 +27,19 @@ namespace {
 // A mesh checked and measured once, for both of its fields.
 struct CheckedMesh {
   std::vector<openvdb::Vec3s> points;
-  std::vector<openvdb::Vec3I> triangles;  // degenerate ones dropped
+  std::vector<openvdb::Vec3I> triangles;  // degenerate and repeated ones dropped
   double area = 0, longest = 0, median_edge = 0;
   bool closed_manifold = true;
-  std::size_t degenerate = 0;
+  std::size_t degenerate = 0, duplicates = 0;
 };
+
+template <typename Notices>
+void add_repair_notices(const CheckedMesh& m, Notices& out) {
+  if (m.degenerate)
+    out.notices.push_back(std::to_string(m.degenerate) + " degenerate triangles were ignored");
+  if (m.duplicates)
+    out.notices.push_back(std::to_string(m.duplicates) + " repeated triangles were ignored");
+}
 
 CheckedMesh check_mesh(const TriangleMesh& mesh, const RunControl& control) {
   const std::size_t nv = mesh.xyz.size() / 3, nf = mesh.faces.size() / 3;
@@ -51,6 +61,7 @@ CheckedMesh check_mesh(const TriangleMesh& mesh, const RunControl& control) {
   // Triangles: indices checked; degenerate ones (repeated vertex or zero area) dropped.
   out.triangles.reserve(nf);
   std::map<std::pair<std::int32_t, std::int32_t>, int> edges;
+  std::set<std::array<std::int32_t, 3>> seen;
   for (std::size_t f = 0; f < nf; ++f) {
     if (f % 65536 == 0) control.check();
     const std::int32_t* t = &mesh.faces[3 * f];
@@ -63,6 +74,14 @@ CheckedMesh check_mesh(const TriangleMesh& mesh, const RunControl& control) {
     const double a = 0.5 * e1.cross(e2).length();
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || !(a > 0)) {
       ++out.degenerate;
+      continue;
+    }
+    // A triangle repeated (in any order or winding) counts once: repeats would add to the area
+    // the memory estimate reads, and make a closed surface look non-manifold.
+    std::array<std::int32_t, 3> key{t[0], t[1], t[2]};
+    std::sort(key.begin(), key.end());
+    if (!seen.insert(key).second) {
+      ++out.duplicates;
       continue;
     }
     out.area += a;
@@ -214,8 +233,7 @@ MeshGrid level_set_of(const CheckedMesh& m, const SourceSpec& spec, const RunCon
         "the mesh is open or not manifold: using the unsigned distance, isovalue " +
         std::to_string(out.iso) + ": ridges lie on a thin shell around it");
   }
-  if (m.degenerate)
-    out.notices.push_back(std::to_string(m.degenerate) + " degenerate triangles were ignored");
+  add_repair_notices(m, out);
   return out;
 }
 
@@ -240,6 +258,7 @@ LoadedSource level_set_source(MeshGrid&& g, const SourceSpec& spec, SourceKind k
 LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
                              const RunControl& control) {
   initialize_openvdb();
+  const MemoryBudget budget(spec.max_memory);
   const CheckedMesh m = check_mesh(mesh, control);
   if (!m.closed_manifold)
     return level_set_source(level_set_of(m, spec, control), spec, SourceKind::Mesh);
@@ -274,8 +293,7 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
 
   LoadedSource out = fitted_source(fit, spec, SourceKind::Mesh, scales.feature, noise,
                                    "the mesh lies", "a smaller --scale keeps them");
-  if (m.degenerate)
-    out.notices.push_back(std::to_string(m.degenerate) + " degenerate triangles were ignored");
+  add_repair_notices(m, out);
   return out;
 }
 

@@ -15,6 +15,7 @@ const std::vector<SettingRange>& setting_ranges() {
       {"resolution", 8, 4096, false, true},     // voxels along a mesh's longest side
       {"smoothing", -1, 20},                    // Gaussian passes; -1: the kind's default
       {"degree", kMinFieldDegree, kMaxDegree},  // B-spline degree of grid sources
+      {"max_memory", 0, INFINITY, true, true},  // GB a source may plan for (0: 80 % of RAM)
       // Extraction. Lengths are fractions of the domain diagonal; below these bounds a run
       // either cannot meet its tolerance (rounding) or has no bound on its work.
       {"tolerance", 1e-10, 0.1},
@@ -60,6 +61,7 @@ void validate_source_spec(const SourceSpec& s) {
   check("resolution", s.resolution);
   check("smoothing", s.smoothing);
   check("degree", s.degree);
+  check("max_memory", s.max_memory);
   if (s.iso && !std::isfinite(*s.iso)) throw Error("the isovalue is not finite");
 }
 

@@ -38,6 +38,9 @@ struct SourceSpec {
                        // (-1: the kind's default, source_defaults.hpp; 0: none)
   int degree = 5;      // B-spline degree of grid sources
   RawSpec raw;         // for .raw files
+  // GB the readers may plan for: a source that needs more is refused before the work (0: 80 %
+  // of the machine's memory).
+  double max_memory = 0;
 };
 
 struct LoadedSource {
