@@ -63,7 +63,10 @@ def surface_lift(points, covers, reach, offsets=None):
         length = np.linalg.norm(normal, axis=1)
         normal = np.divide(normal, length[:, None], out=np.zeros_like(normal),
                            where=length[:, None] > 0.5)
-        better = (depth >= lift) | ~direction.any(axis=1)
+        # A cover that has no triangle near a point says nothing about it (it must not clear
+        # another cover's direction).
+        found_here = length > 0.5
+        better = found_here & ((depth > lift) | ~direction.any(axis=1))
         lift[better], direction[better] = depth[better], normal[better]
     return lift, direction
 

@@ -82,7 +82,11 @@ class RIDGES_OT_extract(bpy.types.Operator):
             result = job.fetch()
             if started.size != 1.0:
                 result = unnormalised(result, started.size, started.centre)
-            if self.json_path:
+            if self.json_path and started.size != 1.0:
+                # The library's JSON would be in the frame the object was sent in.
+                self.report({"WARNING"}, "Ridges: no JSON written: the object was sent scaled "
+                                         "to size 1 (its size is outside 0.01..1e5)")
+            elif self.json_path:
                 job.write_json(bpy.path.abspath(self.json_path))
             for notice in result.notices:
                 self.report({"INFO"}, "Ridges: " + notice)

@@ -156,9 +156,9 @@ def _covers(result, source):
     isosurface."""
     covers = []
     if source is not None and source.type == "MESH":
-        from .sources import mesh_arrays
+        from .sources import matrix_rows, mesh_arrays
         vertices, triangles = mesh_arrays(source, bpy.context.evaluated_depsgraph_get())
-        m = np.array([list(row) for row in source.matrix_world])
+        m = matrix_rows(source.matrix_world)
         covers.append((vertices @ m[:3, :3].T + m[:3, 3], triangles))
     if len(result.surface_vertices):
         covers.append((result.surface_vertices, result.surface_triangles))
