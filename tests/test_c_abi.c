@@ -1,5 +1,6 @@
 /* The C ABI, compiled as C: a header that only C++ accepts would fail here. */
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -282,6 +283,30 @@ static void test_freed_handle(void) {
   ridges_job_free(again);
 }
 
+static void* free_soon(void* job) {
+  const struct timespec pause = {0, 200000000};
+  nanosleep(&pause, NULL);
+  ridges_job_free((ridges_job*)job);
+  return NULL;
+}
+
+/* A free from another thread while this one waits: the job is cancelled, the wait returns, the
+ * handle is dead afterwards. */
+static void test_free_during_wait(void) {
+  const double box[6] = {-3, 3, -3, 3, -3, 3};
+  ridges_params p;
+  ridges_params_init(&p);
+  p.seed_spacing = 0.002; /* slow on purpose */
+  ridges_job* job = NULL;
+  CHECK(ridges_job_start_polynomial("x^4-5*x^2+y^4-5*y^2+z^4-5*z^2+11.8", box, &p, &job) ==
+        RIDGES_OK);
+  pthread_t other;
+  CHECK(pthread_create(&other, NULL, free_soon, job) == 0);
+  CHECK(ridges_job_wait(job) == RIDGES_JOB_CANCELLED);
+  CHECK(pthread_join(other, NULL) == 0);
+  CHECK(ridges_job_wait(job) == -1);
+}
+
 static double now_seconds(void) {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -407,6 +432,7 @@ int main(void) {
 
   test_polynomial_job();
   test_freed_handle();
+  test_free_during_wait();
   test_mesh_job_with_world_matrix();
   test_cancel();
   test_cancel_while_loading();

@@ -15,7 +15,7 @@ namespace {
 
 struct MeshCheck {
   double worst_radius_error = 0, longest_edge = 0;
-  int inward = 0;
+  int inward = 0, tilted = 0;  // tilted: normal more than 60 degrees off the radial direction
   std::size_t triangles = 0;
   double lowest_z = INFINITY;
 };
@@ -33,7 +33,9 @@ MeshCheck check_unit_sphere(const Surface& s, double spacing) {
   for (const auto& t : m.triangles) {
     const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &d = m.vertices[t[2]];
     c.longest_edge = std::max({c.longest_edge, norm(b - a), norm(d - b), norm(a - d)});
-    if (dot(cross(b - a, d - a), a + b + d) < 0) ++c.inward;
+    const Vec3 n = cross(b - a, d - a), r = a + b + d;
+    if (dot(n, r) < 0) ++c.inward;
+    if (dot(n, r) < 0.5 * norm(n) * norm(r)) ++c.tilted;
   }
   return c;
 }
@@ -48,6 +50,7 @@ TEST(IsosurfaceMesh, OnTheSurfaceAndWoundOutwardForBothInteriors) {
     EXPECT_GT(c.triangles, 1000u) << above;
     EXPECT_LT(c.worst_radius_error, 1e-6) << above;
     EXPECT_EQ(c.inward, 0) << above;
+    EXPECT_EQ(c.tilted, 0) << above;
     EXPECT_LT(c.longest_edge, 2 * h) << above;
   }
 }
@@ -66,6 +69,7 @@ TEST(IsosurfaceMesh, EndsOpenWhereTheDomainCutsTheSurface) {
     EXPECT_LT(c.worst_radius_error, 1e-6) << above;
     EXPECT_LT(c.longest_edge, 2 * h) << above;
     EXPECT_EQ(c.inward, 0) << above;
+    EXPECT_EQ(c.tilted, 0) << above;  // no flange left of the cap at the cut
     EXPECT_GT(c.lowest_z, -0.5 - 1e-9) << above;
     EXPECT_LT(c.lowest_z, -0.5 + 2 * h) << above;
   }

@@ -351,7 +351,10 @@ const char* ridges_job_error(const ridges_job* handle) {
   const JobPtr job = jobs().find(handle);
   if (!job) return kNotAJob;
   if (job->state() == ridges::capi::JobState::Running) return "";
-  return job->error().c_str();  // owned by the job, which the table holds until it is freed
+  // A copy: another thread may free the job the moment this returns.
+  thread_local std::string text;
+  text = job->error();
+  return text.c_str();
 }
 
 int ridges_job_counts(const ridges_job* job, ridges_counts* counts) {
@@ -441,7 +444,10 @@ const char* ridges_job_notice(const ridges_job* handle, size_t i) {
   const JobPtr job = handle ? jobs().find(handle) : nullptr;
   if (!job || job->state() != ridges::capi::JobState::Done) return nullptr;
   const std::vector<std::string>& notices = job->result()->notices;
-  return i < notices.size() ? notices[i].c_str() : nullptr;
+  if (i >= notices.size()) return nullptr;
+  thread_local std::string text;  // a copy, as in ridges_job_error
+  text = notices[i];
+  return text.c_str();
 }
 
 int ridges_job_write_json(const ridges_job* job, const char* path) {

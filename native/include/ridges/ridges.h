@@ -49,7 +49,8 @@ RIDGES_API int ridges_probe_polynomial(const char* polynomial, const double box[
  * ridges_job_free, the functions refuse it (RIDGES_ERROR with "not a live job handle" from
  * ridges_last_error, -1 from poll and wait, NULL from notice) and a second free is ignored
  * (it sets ridges_last_error); a free while another thread waits cancels the job and the wait
- * returns. Strings a job returned stay valid until it is freed. */
+ * returns. Strings from ridges_job_error and ridges_job_notice are the calling thread's copy:
+ * valid until that thread's next call to the same function. */
 
 enum ridges_curvatures { RIDGES_MAX_RIDGES = 1, RIDGES_MIN_RIDGES = 2 };
 enum ridges_job_state {
@@ -133,7 +134,7 @@ RIDGES_API int ridges_job_poll(const ridges_job* job, double* progress, char* st
 RIDGES_API void ridges_job_cancel(ridges_job* job);
 /* Blocks until the job has ended and returns its final state. */
 RIDGES_API int ridges_job_wait(ridges_job* job);
-/* Why a job failed ("" while running or when done). Valid until the job is freed. */
+/* Why a job failed ("" while running or when done): this thread's copy (see above). */
 RIDGES_API const char* ridges_job_error(const ridges_job* job);
 
 typedef struct ridges_counts {

@@ -5,6 +5,7 @@
 #include <openvdb/tools/VolumeToMesh.h>
 
 #include <cmath>
+#include <optional>
 
 #include "ridges/surface/surface_projection.hpp"
 
@@ -51,19 +52,26 @@ SurfaceMesh isosurface_mesh(const Surface& surface, const SurfaceCells& cells, d
   openvdb::tools::volumeToMesh(*grid, points, tris, quads, 0.0);
   // Vertices of the true surface lie within a lattice step of it; the cap at the domain's
   // boundary does not, and its projections would land far away (long shards).
-  SurfaceMesh out;
-  std::vector<int> index(points.size(), -1);
+  std::vector<std::optional<Vec3>> on_surface(points.size());
   for (std::size_t v = 0; v < points.size(); ++v) {
     const Vec3 x = domain.lo + spacing * Vec3{points[v].x(), points[v].y(), points[v].z()};
     const ProjectionResult r = try_project_to_surface(surface, x);
-    if (!r.point || norm(*r.point - x) > 1.5 * spacing) continue;
-    index[v] = static_cast<int>(out.vertices.size());
-    out.vertices.push_back(*r.point);
+    if (r.point && norm(*r.point - x) <= 1.5 * spacing) on_surface[v] = *r.point;
   }
+  // Triangles whose corners all project; their vertices only (no loose ones), in order.
+  SurfaceMesh out;
+  std::vector<int> index(points.size(), -1);
+  auto vertex = [&](unsigned v) {
+    if (index[v] < 0) {
+      index[v] = static_cast<int>(out.vertices.size());
+      out.vertices.push_back(*on_surface[v]);
+    }
+    return index[v];
+  };
   // OpenVDB winds a level set's polygons inward (normals toward negative values): reversed.
   auto add = [&](unsigned a, unsigned b, unsigned c) {
-    if (index[a] >= 0 && index[b] >= 0 && index[c] >= 0)
-      out.triangles.push_back({index[a], index[c], index[b]});
+    if (on_surface[a] && on_surface[b] && on_surface[c])
+      out.triangles.push_back({vertex(a), vertex(c), vertex(b)});
   };
   for (const openvdb::Vec3I& t : tris) add(t[0], t[1], t[2]);
   for (const openvdb::Vec4I& q : quads) {
