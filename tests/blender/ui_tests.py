@@ -102,6 +102,27 @@ def steps():
         check(len(umb.data.vertices) == 4, f"{len(umb.data.vertices)} umbilics (4 expected)")
     check(not operators.running, "nothing is left running")
 
+    # The result is plain data: undo takes it away, redo brings it back with working filters.
+    window, area, region = view3d()
+    with bpy.context.temp_override(window=window, area=area, region=region):
+        bpy.ops.ed.undo()
+    yield 0.3
+    check(scene_result.source_collection("ModalEllipsoid") is None, "undo removes the result")
+    with bpy.context.temp_override(window=window, area=area, region=region):
+        bpy.ops.ed.redo()
+    yield 0.3
+    coll = scene_result.source_collection("ModalEllipsoid")
+    check(coll is not None, "redo brings the result back")
+    if coll is not None:
+        crest = next(o for o in coll.objects if o.get("ridge_type") == "max-crest")
+        settings = bpy.context.scene.ridges
+        shown = len(crest.evaluated_get(bpy.context.evaluated_depsgraph_get()).data.vertices)
+        settings.min_length = 5.0
+        hidden = len(crest.evaluated_get(bpy.context.evaluated_depsgraph_get()).data.vertices)
+        settings.property_unset("min_length")
+        check(shown > 0 and hidden == 0, f"filters work after redo ({shown} -> {hidden})")
+    obj = bpy.data.objects["ModalEllipsoid"]  # undo replaced every datablock
+
     # 2. ESC cancels a long job and leaves the scene as it was. Unsmoothed facets at a fine
     # resolution give thousands of ridges: a long tracing stage.
     slow = ellipsoid("SlowEllipsoid")

@@ -15,7 +15,9 @@ const std::vector<SettingRange>& setting_ranges() {
       {"resolution", 8, 4096, false, true},     // voxels along a mesh's longest side
       {"smoothing", -1, 20},                    // Gaussian passes; -1: the kind's default
       {"degree", kMinFieldDegree, kMaxDegree},  // B-spline degree of grid sources
-      {"max_memory", 0, INFINITY, true, true},  // GB a source may plan for (0: 80 % of RAM)
+      // GB a source may plan for (0: 80 % of RAM); the CLI's and SourceSpec's, not in
+      // ridges_params (the C ABI takes the default).
+      {"max_memory", 0, INFINITY, true, true},
       // Extraction. Lengths are fractions of the domain diagonal; below these bounds a run
       // either cannot meet its tolerance (rounding) or has no bound on its work.
       {"tolerance", 1e-10, 0.1},
