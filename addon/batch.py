@@ -732,7 +732,7 @@ def run(argv):
               if on_surface else "the ridges (no surface)")
     key = f"legend: {', '.join(label for label, _ in keys)}; " if keys else ""
     filters = scene.ridges.filters()
-    shown = (f"{int(result_mod.kept_ridges(result, filters).sum())} of {result.ridge_count} "
+    shown = (f"{int(result_mod.shown_ridges(result, filters).sum())} of {result.ridge_count} "
              f"ridges and {int(result_mod.kept_umbilics(result, filters).sum())} of "
              f"{len(result.umbilic_position)} umbilics shown")
     print(f"ridges batch: {shown}; "

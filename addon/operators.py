@@ -6,7 +6,7 @@ import bpy
 from bpy.props import FloatVectorProperty, StringProperty
 
 from . import bindings, native_library, preferences, scene_result, sources
-from .result import kept_ridges, kept_umbilics, unnormalised
+from .result import kept_umbilics, shown_ridges, unnormalised
 
 POLL_SECONDS = 0.1
 
@@ -23,7 +23,7 @@ def _add_result(context, started, result):
 def _summary(result, filters):
     """What the user sees and what the filters hide (the CLI drops below-confidence ridges from
     its output; here they stay, hidden, for the live filters)."""
-    ridges = int(kept_ridges(result, filters).sum())
+    ridges = int(shown_ridges(result, filters).sum())
     umbilics = int(kept_umbilics(result, filters).sum())
     return (f"Ridges: {ridges} ridges and {umbilics} umbilics shown, of {result.ridge_count} "
             f"and {len(result.umbilic_position)} ({len(result.points)} points)")

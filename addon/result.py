@@ -72,6 +72,17 @@ def kept_ridges(result, filters):
             & _confident(result.ridge_confidence, result.ridge_count, filters.min_confidence))
 
 
+def shown_ridges(result, filters):
+    """Boolean mask over ridges drawn: kept by the filters and with a point of a shown type."""
+    keep = kept_ridges(result, filters)
+    if result.ridge_count == 0 or len(filters.types) == len(RIDGE_TYPES):
+        return keep
+    ridge = np.repeat(np.arange(result.ridge_count), np.diff(result.offsets))
+    type_id = result.curvature[ridge].astype(np.int64) * 3 + result.point_class
+    shown_type = np.isin(type_id, [RIDGE_TYPES.index(t) for t in filters.types])
+    return keep & (np.bincount(ridge, weights=shown_type, minlength=result.ridge_count) > 0)
+
+
 def kept_umbilics(result, filters):
     """Boolean mask over umbilics that pass the confidence filter."""
     return _confident(result.umbilic_confidence, len(result.umbilic_position),

@@ -202,6 +202,11 @@ class AddonTest(unittest.TestCase):
         # The crest run shares its last point with the hyperbolic run: the curve stays connected.
         self.assertEqual(runs, {"max-crest": [[0, 1, 2]], "max-hyperbolic": [[2, 3]],
                                 "min-elliptic": [[4, 5, 6]]})
+        # A ridge is shown when a point of a shown type is on it.
+        only = R.Filters(types=("max-hyperbolic", "min-elliptic"))
+        self.assertEqual(list(R.shown_ridges(res, only)), [True, True])
+        self.assertEqual(list(R.shown_ridges(res, R.Filters(types=("max-crest",)))), [True, False])
+        self.assertEqual(list(R.shown_ridges(res, R.Filters(types=("min-crest",)))), [False, False])
         runs = R.typed_polylines(res, R.Filters(min_length=1.0))
         self.assertEqual(runs["min-elliptic"], [])
         self.assertEqual(len(runs["max-crest"]), 1)
