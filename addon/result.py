@@ -72,13 +72,18 @@ def kept_ridges(result, filters):
             & _confident(result.ridge_confidence, result.ridge_count, filters.min_confidence))
 
 
+def _ridge_and_type_of_points(result):
+    """(ridge index, type id into RIDGE_TYPES) of every point."""
+    ridge = np.repeat(np.arange(result.ridge_count), np.diff(result.offsets))
+    return ridge, result.curvature[ridge].astype(np.int64) * 3 + result.point_class
+
+
 def shown_ridges(result, filters):
     """Boolean mask over ridges drawn: kept by the filters and with a point of a shown type."""
     keep = kept_ridges(result, filters)
     if result.ridge_count == 0 or len(filters.types) == len(RIDGE_TYPES):
         return keep
-    ridge = np.repeat(np.arange(result.ridge_count), np.diff(result.offsets))
-    type_id = result.curvature[ridge].astype(np.int64) * 3 + result.point_class
+    ridge, type_id = _ridge_and_type_of_points(result)
     shown_type = np.isin(type_id, [RIDGE_TYPES.index(t) for t in filters.types])
     return keep & (np.bincount(ridge, weights=shown_type, minlength=result.ridge_count) > 0)
 
@@ -97,8 +102,7 @@ def typed_polylines(result, filters=Filters()):
     if result.ridge_count == 0 or not out:
         return out
     counts = np.diff(result.offsets)
-    ridge_of_point = np.repeat(np.arange(result.ridge_count), counts)
-    type_id = result.curvature[ridge_of_point].astype(np.int64) * 3 + result.point_class
+    ridge_of_point, type_id = _ridge_and_type_of_points(result)
     keep = kept_ridges(result, filters)
     n = len(type_id)
     # A run starts at a ridge's first point or where the type changes.
@@ -133,8 +137,7 @@ def point_attributes(result, index):
     """{name: (values, kind)} for the result points `index`: kind is "FLOAT" or "INT". Ridge
     values (curvature, length, strength, ...) are repeated on each point of the ridge; length
     is a fraction of the model size (result.diagonal), like the Min Length filter."""
-    counts = np.diff(result.offsets)
-    ridge = np.repeat(np.arange(result.ridge_count), counts)[index]
+    ridge = _ridge_and_type_of_points(result)[0][index]
     out = {
         "k1": (result.k1[index], "FLOAT"),
         "k2": (result.k2[index], "FLOAT"),

@@ -230,14 +230,20 @@ static void test_mesh_job_with_world_matrix(void) {
   free(tris);
 }
 
-static void test_cancel(void) {
+/* The tangle at a fine seed spacing: a job that runs for tens of seconds. */
+static ridges_job* start_slow_job(void) {
   const double box[6] = {-3, 3, -3, 3, -3, 3};
   ridges_params p;
   ridges_params_init(&p);
-  p.seed_spacing = 0.002; /* slow on purpose */
+  p.seed_spacing = 0.002;
   ridges_job* job = NULL;
   CHECK(ridges_job_start_polynomial("x^4-5*x^2+y^4-5*y^2+z^4-5*z^2+11.8", box, &p, &job) ==
         RIDGES_OK);
+  return job;
+}
+
+static void test_cancel(void) {
+  ridges_job* job = start_slow_job();
   ridges_job_cancel(job);
   CHECK(ridges_job_wait(job) == RIDGES_JOB_CANCELLED);
   CHECK(strcmp(ridges_job_error(job), "cancelled") == 0);
@@ -246,9 +252,7 @@ static void test_cancel(void) {
   CHECK(strstr(ridges_last_error(), "cancelled") != NULL);
   ridges_job_free(job);
   /* Freeing a running job cancels it and returns. */
-  CHECK(ridges_job_start_polynomial("x^4-5*x^2+y^4-5*y^2+z^4-5*z^2+11.8", box, &p, &job) ==
-        RIDGES_OK);
-  ridges_job_free(job);
+  ridges_job_free(start_slow_job());
 }
 
 /* A handle after ridges_job_free is refused, never dereferenced: every call answers with an
@@ -293,13 +297,7 @@ static void* free_soon(void* job) {
 /* A free from another thread while this one waits: the job is cancelled, the wait returns, the
  * handle is dead afterwards. */
 static void test_free_during_wait(void) {
-  const double box[6] = {-3, 3, -3, 3, -3, 3};
-  ridges_params p;
-  ridges_params_init(&p);
-  p.seed_spacing = 0.002; /* slow on purpose */
-  ridges_job* job = NULL;
-  CHECK(ridges_job_start_polynomial("x^4-5*x^2+y^4-5*y^2+z^4-5*z^2+11.8", box, &p, &job) ==
-        RIDGES_OK);
+  ridges_job* job = start_slow_job();
   pthread_t other;
   CHECK(pthread_create(&other, NULL, free_soon, job) == 0);
   CHECK(ridges_job_wait(job) == RIDGES_JOB_CANCELLED);

@@ -108,6 +108,7 @@ class JobTable {
     live_.emplace(next_, std::move(job));
     return reinterpret_cast<ridges_job*>(next_);
   }
+  // nullptr for NULL, a freed or a foreign handle (no token is 0).
   JobPtr find(const ridges_job* handle) {
     std::lock_guard lock(mutex_);
     auto it = live_.find(reinterpret_cast<std::uintptr_t>(handle));
@@ -321,7 +322,7 @@ int ridges_job_start_polynomial(const char* polynomial, const double box[6],
 }
 
 int ridges_job_poll(const ridges_job* handle, double* progress, char* stage, size_t stage_size) {
-  const JobPtr job = handle ? jobs().find(handle) : nullptr;
+  const JobPtr job = jobs().find(handle);
   if (!job) return -1;
   double fraction = 0;
   std::string name;
@@ -337,11 +338,11 @@ int ridges_job_poll(const ridges_job* handle, double* progress, char* stage, siz
 }
 
 void ridges_job_cancel(ridges_job* handle) {
-  if (const JobPtr job = handle ? jobs().find(handle) : nullptr) job->cancel();
+  if (const JobPtr job = jobs().find(handle)) job->cancel();
 }
 
 int ridges_job_wait(ridges_job* handle) {
-  const JobPtr job = handle ? jobs().find(handle) : nullptr;
+  const JobPtr job = jobs().find(handle);
   if (!job) return -1;
   return static_cast<int>(job->wait());
 }
@@ -441,7 +442,7 @@ int ridges_job_fetch(const ridges_job* job, const ridges_buffers* b) {
 }
 
 const char* ridges_job_notice(const ridges_job* handle, size_t i) {
-  const JobPtr job = handle ? jobs().find(handle) : nullptr;
+  const JobPtr job = jobs().find(handle);
   if (!job || job->state() != ridges::capi::JobState::Done) return nullptr;
   const std::vector<std::string>& notices = job->result()->notices;
   if (i >= notices.size()) return nullptr;
