@@ -5,7 +5,6 @@
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/SignedFloodFill.h>
 
-#include <unistd.h>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -23,6 +22,7 @@
 #include "ridges/readers/volume_files.hpp"
 #include "ridges/run/extraction_run.hpp"
 #include "ridges/run/placement.hpp"
+#include "support/temp_dir.hpp"
 
 namespace ridges {
 namespace {
@@ -33,16 +33,7 @@ const double kA = 3, kB = 2, kC = 1;  // the ellipsoid of DESIGN.md section 4
 const double kUx = kA * std::sqrt((kA * kA - kB * kB) / (kA * kA - kC * kC));
 const double kUz = kC * std::sqrt((kB * kB - kC * kC) / (kA * kA - kC * kC));
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() /
-           ("ridges-test-" + std::to_string(::getpid()) + "-" + std::to_string(std::rand()));
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
+using test::TempDir;
 
 fs::path shared_data() {
   for (const char* p : {"../shared/data", "../../shared/data", "../../../shared/data"})

@@ -20,6 +20,7 @@
 #include "ridges/run/placement.hpp"
 #include "support/ellipsoid_ridges.hpp"
 #include "support/raw_volume.hpp"
+#include "support/temp_dir.hpp"
 
 namespace ridges {
 namespace {
@@ -133,12 +134,11 @@ TEST(VolumeNoise, BlurKeepsLinesAndHonoursTheSpacing) {
 // the 4 umbilics and no other. The min ridges' phi slope is within the noise at this sampling
 // and most of them are hidden too. A clean scan keeps all 6 ridges: its noise is zero.
 ExtractionResult scan_ridges(const DenseGrid& g, double min_confidence, LoadedSource& source) {
-  const std::string path = ::testing::TempDir() + "ellipsoid_scan.raw";
+  const test::TempDir tmp;
   SourceSpec spec;
   spec.iso = 0;
-  test::write_raw_volume(g, path, spec);
+  test::write_raw_volume(g, tmp.file("ellipsoid_scan.raw"), spec);
   source = load_source(spec);
-  std::remove(path.c_str());
   ExtractionOptions o;
   o.min_confidence = min_confidence;
   ExtractionResult r = extract_ridges(source.surface, options_for_source(o, source));
@@ -175,13 +175,12 @@ TEST(VolumeNoise, FogVdbMeasuresTheSameNoiseAsTheRawFile) {
   scan_ridges(noisy, 0.5, raw);
   VolumeData volume;
   volume.grid = noisy;
-  const std::string path = ::testing::TempDir() + "ellipsoid_scan.vdb";
-  write_volume_vdb(volume, path, "density", false);
+  const test::TempDir tmp;
+  write_volume_vdb(volume, tmp.file("ellipsoid_scan.vdb"), "density", false);
   SourceSpec spec;
-  spec.path = path;
+  spec.path = tmp.file("ellipsoid_scan.vdb");
   spec.iso = 0;
   const LoadedSource vdb = load_source(spec);
-  std::remove(path.c_str());
   EXPECT_NEAR(vdb.noise, raw.noise, 0.02 * raw.noise);
   EXPECT_NEAR(vdb.slope_noise, raw.slope_noise, 0.02 * raw.slope_noise);
   EXPECT_NEAR(vdb.feature_scale, raw.feature_scale, 1e-6 * raw.feature_scale);
