@@ -335,6 +335,22 @@ class HostileInputTest(unittest.TestCase):
                 if r.returncode != 0:
                     self.assertIn("ridges: error:", r.stderr, f"{kind} cut at {end}")
 
+    def test_truncated_vdb_is_refused_at_once(self):
+        # Before: OpenVDB read on past the end of a cut file and looped over counts it never
+        # read (a 303-byte cut: 17 GB and 75 s before its own error). Cut anywhere, the file is
+        # refused at once as cut short.
+        whole = os.path.join(self.tmp.name, "whole.vdb")
+        r = run("convert", self.write("o.off", octahedron("off")), whole)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(whole, "rb") as f:
+            data = f.read()
+        cuts = list(range(0, 420, 7)) + list(range(420, len(data), max(1, len(data) // 12)))
+        for end in cuts:
+            start = time.perf_counter()
+            self.assertRefused(["extract", self.write("cut.vdb", data[:end]), "-o",
+                                os.path.join(self.tmp.name, "r.json")], "cut short")
+            self.assertLess(time.perf_counter() - start, 10, f"cut at {end}")
+
     def test_broken_ply_headers_and_bodies_are_refused(self):
         # Before: assimp's PLY reader looped forever on both.
         data = octahedron("ply")

@@ -57,6 +57,7 @@ openvdb::DoubleGrid::Ptr to_double(const SrcGrid& src) {
 std::vector<VdbGridInfo> list_vdb_grids(const std::string& path) {
   initialize_openvdb();
   if (!std::filesystem::exists(path)) throw Error(path + ": no such file");
+  check_vdb_structure(path);
   std::vector<VdbGridInfo> out;
   try {
     openvdb::io::File file(path);
