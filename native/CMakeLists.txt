@@ -41,6 +41,7 @@ ridges_library(ridges_extract
   src/extract/ridge_jet.cpp
   src/extract/segment_index.cpp
   src/extract/surface_cells.cpp
+  src/extract/surface_extent.cpp
   src/extract/surface_loops.cpp
   src/extract/seed_refinement.cpp
   src/extract/seeds.cpp

@@ -82,12 +82,12 @@ void expect_points_meet_tolerance(const Surface& s, const ExtractionResult& r, d
   EXPECT_GT(checked, 10);
 }
 
-void check_ellipsoid(const Frame& frame) {
+void check_ellipsoid(const Frame& frame, const Box& box = {{-3.3, -3.3, -3.3}, {3.3, 3.3, 3.3}},
+                     const ExtractionOptions& options = {}) {
   const Ellipsoid e{3, 2, 1};
   const double a = e.a, b = e.b, c = e.c;
-  const Surface s = test::polynomial_surface(test::rotated_ellipsoid_text(e, frame),
-                                             Box{{-3.3, -3.3, -3.3}, {3.3, 3.3, 3.3}});
-  const ExtractionResult r = extract_ridges(s);
+  const Surface s = test::polynomial_surface(test::rotated_ellipsoid_text(e, frame), box);
+  const ExtractionResult r = extract_ridges(s, options);
 
   // Exactly 4 umbilics at the closed form, lemons with one ridge.
   const double ux = a * std::sqrt((a * a - b * b) / (a * a - c * c));
@@ -141,7 +141,7 @@ void check_ellipsoid(const Frame& frame) {
   EXPECT_NEAR(plane_length[0] / ellipse_perimeter(b, c), 1.0, 1e-4);
   EXPECT_NEAR(plane_length[1] / ellipse_perimeter(a, c), 1.0, 1e-4);
   EXPECT_EQ(r.ridges.size(), 6u);  // two closed ellipses and four arcs between umbilics
-  expect_points_meet_tolerance(s, r, 1e-6);
+  expect_points_meet_tolerance(s, r, options.tolerance);
 }
 
 TEST(Extraction, EllipsoidMatchesTheClosedForm) {
@@ -151,6 +151,20 @@ TEST(Extraction, EllipsoidMatchesTheClosedForm) {
 TEST(Extraction, RotatedEllipsoidMatchesTheClosedForm) {
   std::mt19937_64 rng(31);
   for (int i = 0; i < 2; ++i) check_ellipsoid(random_frame(rng));
+}
+
+// Automatic seed spacing and steps follow the surface, not the box: in a box 10 and 100 times its
+// size, away from the box's centre, the ellipsoid keeps its 6 ridges and 4 umbilics (seeds at
+// the box's diagonal / 96 found 4 ridges at 10x and none at 100x). Tolerance is relative to the
+// box's diagonal (DESIGN.md): it is scaled to ask for the same accuracy.
+TEST(Extraction, EllipsoidInABoxFarLargerThanItKeepsItsRidges) {
+  for (double k : {10.0, 100.0}) {
+    SCOPED_TRACE(k);
+    const Box box{{-1.2 * k, -2.5 * k, -0.4 * k}, {3.3 * k, 2.2 * k, 1.1 * k}};
+    ExtractionOptions options;
+    options.tolerance = 1e-6 / k;
+    check_ellipsoid(Frame{}, box, options);
+  }
 }
 
 TEST(Extraction, EllipticParaboloidUmbilics) {

@@ -8,6 +8,7 @@
 #include "ridges/extract/classification.hpp"
 #include "ridges/extract/seeds.hpp"
 #include "ridges/extract/surface_cells.hpp"
+#include "ridges/extract/surface_extent.hpp"
 #include "ridges/extract/tracing.hpp"
 #include "ridges/extract/umbilics.hpp"
 #include "ridges/run_control.hpp"
@@ -47,6 +48,22 @@ TEST(Stages, SurfaceCellsHoldTheSurfaceOnly) {
   ASSERT_EQ(cells.retained.size(), 1u);
   const Surface outside = test::polynomial_surface("x^2/9+y^2/4+z^2-1", kBox, 100.0);
   EXPECT_THROW(find_surface_cells(outside, RunControl{}), Error);
+}
+
+// The extent holds the ellipsoid's bounding box [-3,3]x[-2,2]x[-1,1] and hugs it (to a finest
+// sub-box: 0.36 wide in the 370-wide box), wherever the box around it lies.
+TEST(Stages, SurfaceExtentHoldsAndHugsTheEllipsoid) {
+  for (const Box& box : {kBox, Box{{-40, -300, -7}, {330, 22, 110}}}) {
+    const Surface s = test::polynomial_surface("x^2/9+y^2/4+z^2-1", box);
+    const Box e = surface_extent(s, find_surface_cells(s, RunControl{}));
+    const Vec3 half{kA, kB, kC};
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_LE(e.lo[a], -half[a]);
+      EXPECT_GE(e.hi[a], half[a]);
+      EXPECT_GT(e.lo[a], -half[a] - 0.5) << "axis " << a;
+      EXPECT_LT(e.hi[a], half[a] + 0.5) << "axis " << a;
+    }
+  }
 }
 
 TEST(Stages, SeedsBracketTheEllipsoidsUmbilics) {

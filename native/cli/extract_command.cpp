@@ -92,12 +92,15 @@ void add_extract_command(CLI::App& app) {
   ExtractionOptions& e = o->extraction;
   cmd->add_option("--tolerance", e.tolerance, "Residual tolerance (distance / domain diagonal)")
       ->capture_default_str();
-  cmd->add_option("--max-step", e.max_step, "Largest step, fraction of the diagonal (0: auto)")
+  cmd->add_option(
+         "--max-step", e.max_step,
+         "Largest step, fraction of the domain diagonal (0: auto, from the surface's size)")
       ->capture_default_str();
   cmd->add_option("--max-turn", e.max_turn, "Largest turning per step, radians")
       ->capture_default_str();
   cmd->add_option("--seed-spacing", e.seed_spacing,
-                  "Seed sampling spacing, fraction of the diagonal (0: auto)")
+                  "Seed sampling spacing, fraction of the domain diagonal (0: auto, from the "
+                  "surface's size)")
       ->capture_default_str();
   cmd->add_option("--min-length", e.min_length,
                   "Drop ridges shorter than this (fraction of diagonal)")

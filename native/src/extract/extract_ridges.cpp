@@ -13,6 +13,7 @@
 #include "ridges/extract/non_generic.hpp"
 #include "ridges/extract/seeds.hpp"
 #include "ridges/extract/surface_cells.hpp"
+#include "ridges/extract/surface_extent.hpp"
 #include "ridges/extract/tracing.hpp"
 #include "ridges/extract/umbilics.hpp"
 
@@ -49,8 +50,10 @@ double smallest_knot_span(const BSplineField& f) {
 }
 
 // Every stage's options from the user's: lengths are fractions of the domain diagonal, 0 means
-// automatic (steps and seed spacing follow the knot spacing). The curvatures each stage works on
-// are set once the seeds have shown whether the surface is generic.
+// automatic: steps and seed spacing follow the knot spacing and the size of the surface
+// (kExtentSizeFactor times its extent's diagonal, at most the domain's: one that fills its box
+// keeps the domain's lengths, one in a box 100 times its size still gets its seeds). The curvatures
+// each stage works on are set once the seeds have shown whether the surface is generic.
 struct StagePlan {
   double diagonal = 1, seed_spacing = 0;
   SeedOptions seeds;
@@ -58,19 +61,22 @@ struct StagePlan {
   TracingOptions tracing;
 };
 
-StagePlan plan_stages(const BSplineField& field, const ExtractionOptions& options) {
+StagePlan plan_stages(const BSplineField& field, const Box& extent,
+                      const ExtractionOptions& options) {
   StagePlan plan;
   const double diagonal = plan.diagonal = field.domain().diagonal();
+  const double size = std::min(diagonal, kExtentSizeFactor * extent.diagonal());
   const double knot_span = smallest_knot_span(field);
   const double max_step =
-      options.max_step > 0 ? options.max_step * diagonal : std::min(diagonal / 150, 2 * knot_span);
-  plan.seed_spacing = options.seed_spacing > 0 ? options.seed_spacing * diagonal
-                                               : std::min(diagonal / 96, knot_span);
+      options.max_step > 0 ? options.max_step * diagonal : std::min(size / 150, 2 * knot_span);
+  plan.seed_spacing =
+      options.seed_spacing > 0 ? options.seed_spacing * diagonal : std::min(size / 96, knot_span);
   const double flat_curvature = options.flat_curvature / diagonal;
   const bool wanted[2] = {options.max_ridges, options.min_ridges};
 
   SeedOptions& seeds = plan.seeds;
   seeds.spacing = plan.seed_spacing;
+  if (size < diagonal) seeds.extent = extent;  // else the lattice of the whole cells, as ever
   seeds.diagonal = diagonal;
   seeds.flat_curvature = flat_curvature;
   std::copy(wanted, wanted + 2, seeds.curvature);
@@ -114,12 +120,13 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   stats.threads = threads;
-  StagePlan plan = plan_stages(*surface.field, options);
 
   control.report("cells", 0);
   result.cells = find_surface_cells(surface, control.part(0, kSeedsStart));
   stats.cells_total = result.cells.total;
   stats.cells_retained = static_cast<long long>(result.cells.retained.size());
+  result.surface_extent = surface_extent(surface, result.cells);
+  StagePlan plan = plan_stages(*surface.field, result.surface_extent, options);
   timer.stage("cells");
 
   control.report("seeds", kSeedsStart);

@@ -144,16 +144,27 @@ SeedSet find_seeds(const Surface& s, const SurfaceCells& cells, const SeedOption
   const BSplineField& f = *s.field;
   std::vector<SeedUnit> units;
   for (const Index3& cell : cells.retained) {
+    // The cell, cut down to the surface's extent (widened by a spacing so that the lattice's
+    // outer planes stay off the surface): a polynomial's single cell can be far larger.
+    Box box;
     Index3 sub;
+    bool empty = false;
     for (int a = 0; a < 3; ++a) {
       const KnotVector& kv = f.knots(a);
       const int span = kv.cell_span(cell[a]);
-      const double width = kv.knots()[span + 1] - kv.knots()[span];
-      sub[a] = std::max(1, static_cast<int>(std::ceil(width / options.spacing - 1e-9)));
+      box.lo[a] = kv.knots()[span];
+      box.hi[a] = kv.knots()[span + 1];
+      if (options.extent) {
+        box.lo[a] = std::max(box.lo[a], options.extent->lo[a] - options.spacing);
+        box.hi[a] = std::min(box.hi[a], options.extent->hi[a] + options.spacing);
+        empty = empty || !(box.lo[a] < box.hi[a]);
+      }
+      sub[a] = std::max(1, static_cast<int>(std::ceil(box.size()[a] / options.spacing - 1e-9)));
     }
+    if (empty) continue;
     const int layers_per_unit = std::max(1, 4096 / std::max(1, sub[0] * sub[1]));
     for (int k0 = 0; k0 < sub[2]; k0 += layers_per_unit)
-      units.push_back({cell, sub, k0, std::min(sub[2], k0 + layers_per_unit)});
+      units.push_back({box, sub, k0, std::min(sub[2], k0 + layers_per_unit)});
   }
   std::vector<UnitResult> results(units.size());
   tbb::parallel_for(std::size_t{0}, units.size(), [&](std::size_t u) {

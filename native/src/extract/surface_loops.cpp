@@ -41,12 +41,8 @@ class SurfaceLoops {
                const OnLoop& on_loop)
       : s_(s), u_(u), make_sample_(make_sample), on_loop_(on_loop) {
     const BSplineField& f = *s.field;
-    for (int a = 0; a < 3; ++a) {
-      const KnotVector& kv = f.knots(a);
-      const int span = kv.cell_span(u.cell[a]);
-      lo_[a] = kv.knots()[span];
-      size_[a] = kv.knots()[span + 1] - lo_[a];
-    }
+    lo_ = u.box.lo;
+    size_ = u.box.size();
     n_ = {u.subdivisions[0] + 1, u.subdivisions[1] + 1, u.k1 - u.k0 + 1};
     values_.resize(static_cast<std::size_t>(n_[0]) * n_[1] * n_[2]);
     for (int k = 0; k < n_[2]; ++k)
@@ -205,7 +201,7 @@ class SurfaceLoops {
   const MakeSample& make_sample_;
   const OnLoop& on_loop_;
   long long sub_cells_ = 0;
-  double lo_[3], size_[3];
+  Vec3 lo_, size_;
   Index3 n_;
   std::vector<double> values_;
   std::vector<LoopSample> samples_;

@@ -7,6 +7,7 @@
 #include <functional>
 #include <vector>
 
+#include "ridges/box.hpp"
 #include "ridges/run_control.hpp"
 #include "ridges/surface/monge_jet.hpp"
 #include "ridges/surface/surface.hpp"
@@ -21,9 +22,10 @@ struct LoopSample {
   bool umbilic_like = false;  // k1 = k2 (or flat): directions there are noise
 };
 
-// One work unit: a knot-span cell's sub-cells in z layers [k0, k1).
+// One work unit: the sub-cells in z layers [k0, k1) of `box`, a knot-span cell or the part of
+// one that can hold the surface.
 struct SeedUnit {
-  Index3 cell;
+  Box box;
   Index3 subdivisions;
   int k0, k1;
 };

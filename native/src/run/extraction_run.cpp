@@ -6,6 +6,7 @@
 
 #include "ridges/error.hpp"
 #include "ridges/extract/extract_ridges.hpp"
+#include "ridges/extract/surface_extent.hpp"
 #include "ridges/readers/mesh_source.hpp"
 #include "ridges/run/settings.hpp"
 
@@ -13,10 +14,10 @@ namespace ridges {
 
 namespace {
 
-// Sample spacing for the isosurface mesh: the knot spacing (a polynomial's single patch:
-// diagonal / 128).
-double surface_mesh_spacing(const BSplineField& f) {
-  double spacing = f.domain().diagonal() / 128;
+// Sample spacing for the isosurface mesh: the knot spacing (a polynomial's single patch: the
+// surface's extent / 128).
+double surface_mesh_spacing(const BSplineField& f, const Box& extent) {
+  double spacing = std::min(f.domain().diagonal(), kExtentSizeFactor * extent.diagonal()) / 128;
   for (int a = 0; a < 3; ++a)
     spacing = std::min(spacing, (f.knots(a).hi() - f.knots(a).lo()) / f.knots(a).num_cells());
   return spacing;
@@ -81,8 +82,9 @@ RunResult run_extraction(const RunRequest& request, const RunControl& control) {
   run.result = extract_ridges(source.surface, run.options, control.part(load_end, extract_end));
   if (request.surface_mesh) {
     control.report("surface mesh", extract_end);
-    run.surface = isosurface_mesh(source.surface, run.result.cells,
-                                  surface_mesh_spacing(*source.surface.field));
+    run.surface =
+        isosurface_mesh(source.surface, run.result.cells,
+                        surface_mesh_spacing(*source.surface.field, run.result.surface_extent));
   }
   run.notices = source.notices;
   run.notices.insert(run.notices.end(), run.result.stats.notes.begin(),

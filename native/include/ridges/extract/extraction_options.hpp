@@ -9,11 +9,12 @@ struct ExtractionOptions {
   bool min_ridges = true;  // trace ridges of k2
   // Every output point has residual |phi| / |grad_S phi| / diagonal below this.
   double tolerance = 1e-6;
-  // Largest step along a ridge (0: automatic, the smaller of diagonal / 150 and two knot spans).
+  // Largest step along a ridge (0: automatic, the smaller of size / 150 and two knot spans, where
+  // size is the diagonal, or 1.5 times the surface's extent when that is smaller).
   double max_step = 0;
   // Largest turning of the ridge tangent per step, radians: bounds the polyline's chord error.
   double max_turn = 0.03;
-  // Spacing of the seed sampling (0: automatic, diagonal / 96 or one knot span if smaller).
+  // Spacing of the seed sampling (0: automatic, size / 96 or one knot span if smaller).
   double seed_spacing = 0;
   // Ridges shorter than this (fraction of the diagonal) or weaker than min_strength are dropped.
   double min_length = 0;

@@ -69,6 +69,7 @@ struct ExtractionResult {
   std::vector<Umbilic> umbilics;
   ExtractionStats stats;
   SurfaceCells cells;  // the knot-span cells that hold the surface (reused to mesh it)
+  Box surface_extent;  // a box around the surface (surface_extent.hpp), in field coordinates
 };
 
 }  // namespace ridges

@@ -7,6 +7,7 @@
 //  - a full turn of grad_S k_i encloses a critical point of k_i (a ridge point), refined by Newton.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "ridges/extract/extraction_result.hpp"
@@ -26,6 +27,8 @@ struct SeedOptions {
   // samples are counted (noise_umbilic_samples) for the genericity check, nothing more.
   double curvature_noise = 0;
   bool curvature[2] = {true, true};  // max, min
+  // Where the surface can be (surface_extent.hpp): cells are sampled only inside it.
+  std::optional<Box> extent;
 };
 
 // Two surface points between which phi of `curvature` changes sign, t aligned to `orient`.
