@@ -1,5 +1,6 @@
 // CGAL Ridges_3 comparator for bench/vs_cgal.py: reads an OFF triangle mesh, fits a degree-3 jet
-// (Monge form of degree 3) over each vertex's 2-ring, then extracts max, min and crest ridges
+// (Monge form of degree 3) over each vertex's 2-ring (more rings where it has fewer than the 10
+// points a cubic needs, as CGAL's example does), then extracts max, min and crest ridges
 // (Ridge_order_3) and umbilics. Prints one JSON object: counts and its own stage times.
 // Built on its own (bench/vs_cgal/CMakeLists.txt); CI does not install CGAL.
 #include <CGAL/Monge_via_jet_fitting.h>
@@ -46,13 +47,15 @@ class Rings {
  public:
   explicit Rings(const Mesh& mesh) : mesh_(mesh), stamp_(mesh.number_of_vertices(), 0) {}
 
-  void collect(Vertex v, int rings, std::vector<Point>& points) {
+  // Returns the number of rings taken: at least `rings`, more until `min_points` are gathered.
+  int collect(Vertex v, int rings, std::size_t min_points, std::vector<Point>& points) {
     ++visit_;
     points.clear();
     front_.assign(1, v);
     stamp_[v] = visit_;
     points.push_back(mesh_.point(v));
-    for (int ring = 0; ring < rings; ++ring) {
+    int ring = 0;
+    for (; (ring < rings || points.size() < min_points) && !front_.empty(); ++ring) {
       next_.clear();
       for (Vertex u : front_) {
         for (Vertex w : mesh_.vertices_around_target(mesh_.halfedge(u))) {
@@ -64,6 +67,7 @@ class Rings {
       }
       front_.swap(next_);
     }
+    return ring;
   }
 
  private:
@@ -116,10 +120,14 @@ int main(int argc, char** argv) {
   auto phase = std::chrono::steady_clock::now();
   Rings rings(mesh);
   std::vector<Point> points;
-  std::size_t too_few = 0;  // vertices whose 2-ring cannot carry a cubic fit; left at zero
+  // A vertex left without a frame (all zero) breaks Ridge_approximation's assumption that a
+  // triangle has 0 or 2 crossed edges, and it crashes (max-planck has a valence-3 vertex whose
+  // 2-ring holds 9 points).
+  std::size_t wider = 0, too_few = 0;
   for (Vertex v : mesh.vertices()) {
-    if (!mesh.is_isolated(v)) rings.collect(v, kRings, points);
-    if (mesh.is_isolated(v) || points.size() < kMinPoints) {
+    points.clear();
+    if (!mesh.is_isolated(v) && rings.collect(v, kRings, kMinPoints, points) > kRings) ++wider;
+    if (points.size() < kMinPoints) {  // a tiny component; its vertices stay at zero
       ++too_few;
       continue;
     }
@@ -163,15 +171,15 @@ int main(int argc, char** argv) {
   for (Umbilic* u : umbilics) delete u;
 
   std::printf(
-      "{\"vertices\": %zu, \"faces\": %zu, \"too_few_points\": %zu,\n"
+      "{\"vertices\": %zu, \"faces\": %zu, \"wider_than_2_rings\": %zu, \"too_few_points\": %zu,\n"
       " \"ridges\": {\"max\": %zu, \"min\": %zu, \"crest\": %zu},\n"
       " \"points\": {\"max\": %zu, \"min\": %zu, \"crest\": %zu},\n"
       " \"umbilics\": %zu,\n"
       " \"seconds\": {\"read\": %.4f, \"jets\": %.4f, \"ridges\": %.4f, \"umbilics\": %.4f, "
       "\"total\": %.4f}}\n",
       static_cast<std::size_t>(mesh.number_of_vertices()),
-      static_cast<std::size_t>(mesh.number_of_faces()), too_few, max_lines.size(), min_lines.size(),
-      crest_lines.size(), max_points, min_points, crest_points, umbilics.size(), read_s, jets_s,
-      ridges_s, umbilics_s, total_s);
+      static_cast<std::size_t>(mesh.number_of_faces()), wider, too_few, max_lines.size(),
+      min_lines.size(), crest_lines.size(), max_points, min_points, crest_points, umbilics.size(),
+      read_s, jets_s, ridges_s, umbilics_s, total_s);
   return 0;
 }
