@@ -105,6 +105,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s: cannot read a triangle mesh from %s\n", argv[0], argv[1]);
     return 1;
   }
+  // Umbilic_approximation walks every vertex's ring, even an unused one's (bunny has some).
+  for (Vertex v : mesh.vertices())
+    if (mesh.is_isolated(v)) mesh.remove_vertex(v);
+  mesh.collect_garbage();
   const double read_s = seconds_since(start);
 
   auto k1 = mesh.add_property_map<Vertex, double>("v:k1", 0).first;
@@ -125,8 +129,7 @@ int main(int argc, char** argv) {
   // 2-ring holds 9 points).
   std::size_t wider = 0, too_few = 0;
   for (Vertex v : mesh.vertices()) {
-    points.clear();
-    if (!mesh.is_isolated(v) && rings.collect(v, kRings, kMinPoints, points) > kRings) ++wider;
+    if (rings.collect(v, kRings, kMinPoints, points) > kRings) ++wider;
     if (points.size() < kMinPoints) {  // a tiny component; its vertices stay at zero
       ++too_few;
       continue;
