@@ -71,7 +71,8 @@ void run_extract(ExtractCommandOptions& o) {
   std::size_t points = 0;
   for (const Ridge& r : result.ridges) points += r.points.size();
   std::cerr << "ridges: " << result.ridges.size() << " ridges (" << points << " points), "
-            << result.umbilics.size() << " umbilics in " << result.stats.seconds << " s\n";
+            << result.umbilics.size() << " umbilics in " << result.stats.seconds << " s (and "
+            << run.load_seconds << " s reading the source and making its field)\n";
   for (const std::string& note : run.notices) std::cerr << "ridges: note: " << note << '\n';
 }
 

@@ -24,21 +24,26 @@ void SegmentIndex::add_polyline(const std::vector<Vec3>& points, int ridge_id) {
     }
     for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
       for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
-        for (std::int64_t z = lo[2]; z <= hi[2]; ++z) cells_.emplace(spatial_hash_key(x, y, z), id);
+        for (std::int64_t z = lo[2]; z <= hi[2]; ++z) cells_[spatial_hash_key(x, y, z)].push_back(id);
   }
 }
 
 double SegmentIndex::distance(Vec3 p, double radius, int ignore_from) const {
   double best = radius;
-  const std::int64_t c[3] = {static_cast<std::int64_t>(std::floor(p.x / cell_)),
-                             static_cast<std::int64_t>(std::floor(p.y / cell_)),
-                             static_cast<std::int64_t>(std::floor(p.z / cell_))};
-  for (std::int64_t x = c[0] - 1; x <= c[0] + 1; ++x)
-    for (std::int64_t y = c[1] - 1; y <= c[1] + 1; ++y)
-      for (std::int64_t z = c[2] - 1; z <= c[2] + 1; ++z) {
-        auto range = cells_.equal_range(spatial_hash_key(x, y, z));
-        for (auto it = range.first; it != range.second; ++it) {
-          const Segment& s = segments_[it->second];
+  // Only the cells the ball around p touches (one, mostly, for the tracer's junction radius): a
+  // segment within the radius has its bounding box, hence one of its cells, there too.
+  std::int64_t lo[3], hi[3];
+  for (int d = 0; d < 3; ++d) {
+    lo[d] = static_cast<std::int64_t>(std::floor((p[d] - radius) / cell_));
+    hi[d] = static_cast<std::int64_t>(std::floor((p[d] + radius) / cell_));
+  }
+  for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
+    for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
+      for (std::int64_t z = lo[2]; z <= hi[2]; ++z) {
+        const auto it = cells_.find(spatial_hash_key(x, y, z));
+        if (it == cells_.end()) continue;
+        for (const int id : it->second) {
+          const Segment& s = segments_[id];
           if (s.ridge >= ignore_from) continue;
           best = std::min(best, point_segment_distance(p, s.a, s.b));
         }

@@ -115,7 +115,9 @@ Json parameters_json(const RunResult& run) {
 }  // namespace
 
 Json run_result_json(const RunResult& run) {
-  return result_to_json(run.result, source_json(run), parameters_json(run));
+  Json doc = result_to_json(run.result, source_json(run), parameters_json(run));
+  doc["stats"]["load_seconds"] = run.load_seconds;
+  return doc;
 }
 
 }  // namespace ridges

@@ -3,6 +3,7 @@
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <chrono>
 
 #include "ridges/error.hpp"
 #include "ridges/extract/extract_ridges.hpp"
@@ -62,6 +63,7 @@ RunResult run_extraction(const RunRequest& request, const RunControl& control) {
   loading.check();
   std::optional<Placement> after = request.placement;
   LoadedSource source;
+  const auto load_start = std::chrono::steady_clock::now();
   // The thread limit binds the conversions too (OpenVDB's run on TBB).
   std::optional<tbb::global_control> limit;
   if (request.options.threads > 0)
@@ -77,6 +79,8 @@ RunResult run_extraction(const RunRequest& request, const RunControl& control) {
   limit.reset();
 
   RunResult run;
+  run.load_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
   run.options = options_for_source(request.options, source);
   if (request.flat_curvature) run.options.flat_curvature = *request.flat_curvature;
   run.result = extract_ridges(source.surface, run.options, control.part(load_end, extract_end));

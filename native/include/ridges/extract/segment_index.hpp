@@ -20,7 +20,7 @@ class SegmentIndex {
 
   void add_polyline(const std::vector<Vec3>& points, int ridge_id);
   // Distance from p to the nearest segment whose ridge id is below `ignore_from`, if below
-  // `radius` (radius <= cell size); otherwise a value >= radius.
+  // `radius`; otherwise a value >= radius.
   double distance(Vec3 p, double radius, int ignore_from = INT_MAX) const;
 
  private:
@@ -30,7 +30,7 @@ class SegmentIndex {
   };
   double cell_;
   std::vector<Segment> segments_;
-  std::unordered_multimap<std::int64_t, int> cells_;
+  std::unordered_map<std::int64_t, std::vector<int>> cells_;  // segment ids per cell
 };
 
 }  // namespace ridges

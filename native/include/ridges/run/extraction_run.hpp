@@ -44,6 +44,9 @@ struct RunResult {
   Box domain;                    // the field's domain, in field coordinates
   RigidMotion world_from_field;  // the source's own frame
   ExtractionOptions options;     // as used (flat_curvature resolved)
+  // Reading the source and making its field (a mesh's fit is most of a mesh's time); the
+  // extraction's own time is result.stats.seconds.
+  double load_seconds = 0;
 };
 
 // Every setting of the request against run/settings.hpp's table, and the placement: throws
