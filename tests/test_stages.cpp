@@ -4,6 +4,8 @@
 
 #include <atomic>
 #include <cmath>
+#include <memory>
+#include <random>
 
 #include "ridges/extract/classification.hpp"
 #include "ridges/extract/seeds.hpp"
@@ -11,6 +13,7 @@
 #include "ridges/extract/surface_extent.hpp"
 #include "ridges/extract/tracing.hpp"
 #include "ridges/extract/umbilics.hpp"
+#include "ridges/field/dense_grid.hpp"
 #include "ridges/run_control.hpp"
 #include "support/geometry_support.hpp"
 
@@ -48,6 +51,49 @@ TEST(Stages, SurfaceCellsHoldTheSurfaceOnly) {
   ASSERT_EQ(cells.retained.size(), 1u);
   const Surface outside = test::polynomial_surface("x^2/9+y^2/4+z^2-1", kBox, 100.0);
   EXPECT_THROW(find_surface_cells(outside, RunControl{}), Error);
+}
+
+// A dense store's cells come from running block bounds (one pass over the array); any other
+// store gathers each block. Both keep the same cells, in the same order, on a noisy volume of
+// the ellipsoid (a wrapper hides the dense array, so the second run takes the gather path).
+TEST(Stages, DenseBlockBoundsKeepTheCellsGatheringKeeps) {
+  class Opaque final : public CoefficientSource {
+   public:
+    explicit Opaque(std::shared_ptr<const CoefficientSource> s) : s_(std::move(s)) {}
+    Index3 size() const override { return s_->size(); }
+    void gather(Index3 first, Index3 count, double* out) const override {
+      s_->gather(first, count, out);
+    }
+
+   private:
+    std::shared_ptr<const CoefficientSource> s_;
+  };
+  DenseGrid g;
+  g.size = {40, 30, 20};
+  g.spacing = {0.17, 0.16, 0.13};
+  g.origin = {-3.4, -2.4, -1.3};
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0, 0.01);
+  for (int k = 0; k < g.size[2]; ++k)
+    for (int j = 0; j < g.size[1]; ++j)
+      for (int i = 0; i < g.size[0]; ++i) {
+        const double x = g.origin.x + i * g.spacing.x, y = g.origin.y + j * g.spacing.y,
+                     z = g.origin.z + k * g.spacing.z;
+        g.values.push_back(x * x / 9 + y * y / 4 + z * z - 1 + noise(rng));
+      }
+  for (int degree : {3, 4, 5}) {
+    auto dense = std::make_shared<DenseCoefficients>(g.size, g.values);
+    Surface a{
+        std::make_shared<BSplineField>(make_uniform_field(dense, g.spacing, g.origin, degree))};
+    Surface b{std::make_shared<BSplineField>(
+        make_uniform_field(std::make_shared<Opaque>(dense), g.spacing, g.origin, degree))};
+    const SurfaceCells ca = find_surface_cells(a, RunControl{}),
+                       cb = find_surface_cells(b, RunControl{});
+    EXPECT_GT(ca.retained.size(), 100u);
+    EXPECT_EQ(ca.retained, cb.retained) << "degree " << degree;
+    EXPECT_EQ(ca.field_min, cb.field_min);
+    EXPECT_EQ(ca.field_max, cb.field_max);
+  }
 }
 
 // The extent holds the ellipsoid's bounding box [-3,3]x[-2,2]x[-1,1] and hugs it (to a finest

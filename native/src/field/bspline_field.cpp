@@ -30,6 +30,10 @@ BSplineField::BSplineField(std::array<KnotVector, 3> knots,
                   std::to_string(n[a]));
     domain_.lo[a] = knots_[a].lo();
     domain_.hi[a] = knots_[a].hi();
+    for (int c = 0; c < knots_[a].num_cells(); ++c) {
+      const std::vector<double> m = knots_[a].bezier_extraction(knots_[a].cell_span(c));
+      extraction_[a].insert(extraction_[a].end(), m.begin(), m.end());
+    }
   }
 }
 
@@ -124,40 +128,53 @@ FieldJet BSplineField::evaluate(Vec3 p, int max_order) const {
 
 BezierCell BSplineField::bezier_cell(Index3 cell) const {
   BezierCell out;
-  std::vector<double> extraction[3];
+  const double* m[3];
   Index3 first, n;
   for (int a = 0; a < 3; ++a) {
     const KnotVector& kv = knots_[a];
     if (cell[a] < 0 || cell[a] >= kv.num_cells())
       throw Error("cell index " + std::to_string(cell[a]) + " is out of range");
     const int span = kv.cell_span(cell[a]);
-    extraction[a] = kv.bezier_extraction(span);
     out.degree[a] = kv.degree();
     out.box.lo[a] = kv.knots()[span];
     out.box.hi[a] = kv.knots()[span + 1];
     first[a] = span - kv.degree();
     n[a] = kv.degree() + 1;
+    m[a] = extraction_[a].data() + static_cast<std::size_t>(cell[a]) * n[a] * n[a];
   }
-  std::vector<double> c(static_cast<std::size_t>(n[0]) * n[1] * n[2]);
+  const std::size_t size = static_cast<std::size_t>(n[0]) * n[1] * n[2];
+  std::vector<double> c(size), t(size);
   coefficients_->gather(first, n, c.data());
 
-  // Apply the per-axis extraction matrices one axis at a time (in place through a scratch copy).
-  std::vector<double> scratch(c.size());
-  auto apply = [&](int axis) {
-    const int stride = axis == 0 ? 1 : (axis == 1 ? n[0] : n[0] * n[1]);
-    const int len = n[axis];
-    const std::vector<double>& m = extraction[axis];
-    for (std::size_t idx = 0; idx < c.size(); ++idx) {
-      const int along = static_cast<int>(idx / stride) % len;
-      const std::size_t base = idx - static_cast<std::size_t>(along) * stride;
-      double s = 0;
-      for (int i = 0; i < len; ++i)
-        s += m[along * len + i] * c[base + static_cast<std::size_t>(i) * stride];
-      scratch[idx] = s;
+  // The per-axis extraction matrices, one axis at a time: out[i] = sum_m M[i][m] in[m] along
+  // each line of the block (x fastest).
+  const int nx = n[0], ny = n[1], nz = n[2];
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j) {
+      const double* in = &c[(static_cast<std::size_t>(k) * ny + j) * nx];
+      double* to = &t[(static_cast<std::size_t>(k) * ny + j) * nx];
+      for (int i = 0; i < nx; ++i) {
+        double sum = 0;
+        for (int q = 0; q < nx; ++q) sum += m[0][i * nx + q] * in[q];
+        to[i] = sum;
+      }
     }
-    c.swap(scratch);
-  };
-  for (int a = 0; a < 3; ++a) apply(a);
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        double sum = 0;
+        for (int q = 0; q < ny; ++q)
+          sum += m[1][j * ny + q] * t[(static_cast<std::size_t>(k) * ny + q) * nx + i];
+        c[(static_cast<std::size_t>(k) * ny + j) * nx + i] = sum;
+      }
+  const std::size_t layer = static_cast<std::size_t>(nx) * ny;
+  for (int k = 0; k < nz; ++k)
+    for (std::size_t ij = 0; ij < layer; ++ij) {
+      double sum = 0;
+      for (int q = 0; q < nz; ++q) sum += m[2][k * nz + q] * c[q * layer + ij];
+      t[k * layer + ij] = sum;
+    }
+  c.swap(t);
   out.coefficients = std::move(c);
   const auto [lo, hi] = std::minmax_element(out.coefficients.begin(), out.coefficients.end());
   out.min = *lo;

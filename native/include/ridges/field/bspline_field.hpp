@@ -49,6 +49,9 @@ class BSplineField {
   std::array<KnotVector, 3> knots_;
   std::shared_ptr<const CoefficientSource> coefficients_;
   Box domain_;
+  // Per axis, the Bezier extraction matrix of every cell ((degree+1)^2 each, row-major),
+  // computed once: the surface-cell stage extracts hundreds of thousands of cells.
+  std::array<std::vector<double>, 3> extraction_;
 };
 
 }  // namespace ridges

@@ -24,6 +24,9 @@ class CoefficientSource {
     (void)degree;
     return std::nullopt;
   }
+  // Stores that hold every coefficient in one array (size() layout, x fastest): surface_cells
+  // then bounds all cells at once with running minima instead of gathering each block.
+  virtual const std::vector<double>* dense_values() const { return nullptr; }
 };
 
 // Coefficients held in one dense array, x fastest.
@@ -35,6 +38,7 @@ class DenseCoefficients final : public CoefficientSource {
   Index3 size() const override { return size_; }
   void gather(Index3 first, Index3 count, double* out) const override;
   const std::vector<double>& values() const { return values_; }
+  const std::vector<double>* dense_values() const override { return &values_; }
 
  private:
   Index3 size_;

@@ -21,6 +21,7 @@ class BandCoefficients final : public CoefficientSource {
   }
   // Cells whose coefficient block (c .. c + degree) touches the band.
   std::optional<std::vector<Index3>> candidate_cells(Index3 degree) const override;
+  const std::vector<double>* dense_values() const override { return &dense_.values(); }
 
  private:
   DenseCoefficients dense_;
