@@ -83,7 +83,7 @@ void expect_points_meet_tolerance(const Surface& s, const ExtractionResult& r, d
 }
 
 void check_ellipsoid(const Frame& frame, const Box& box = {{-3.3, -3.3, -3.3}, {3.3, 3.3, 3.3}},
-                     const ExtractionOptions& options = {}) {
+                     const ExtractionOptions& options = {}, double length_tolerance = 1e-4) {
   const Ellipsoid e{3, 2, 1};
   const double a = e.a, b = e.b, c = e.c;
   const Surface s = test::polynomial_surface(test::rotated_ellipsoid_text(e, frame), box);
@@ -137,9 +137,9 @@ void check_ellipsoid(const Frame& frame, const Box& box = {{-3.3, -3.3, -3.3}, {
       }
     }
   }
-  EXPECT_NEAR(plane_length[2] / ellipse_perimeter(a, b), 1.0, 1e-4);
-  EXPECT_NEAR(plane_length[0] / ellipse_perimeter(b, c), 1.0, 1e-4);
-  EXPECT_NEAR(plane_length[1] / ellipse_perimeter(a, c), 1.0, 1e-4);
+  EXPECT_NEAR(plane_length[2] / ellipse_perimeter(a, b), 1.0, length_tolerance);
+  EXPECT_NEAR(plane_length[0] / ellipse_perimeter(b, c), 1.0, length_tolerance);
+  EXPECT_NEAR(plane_length[1] / ellipse_perimeter(a, c), 1.0, length_tolerance);
   EXPECT_EQ(r.ridges.size(), 6u);  // two closed ellipses and four arcs between umbilics
   expect_points_meet_tolerance(s, r, options.tolerance);
 }
@@ -156,14 +156,16 @@ TEST(Extraction, RotatedEllipsoidMatchesTheClosedForm) {
 // Automatic seed spacing and steps follow the surface, not the box: in a box 10 and 100 times its
 // size, away from the box's centre, the ellipsoid keeps its 6 ridges and 4 umbilics (seeds at
 // the box's diagonal / 96 found 4 ridges at 10x and none at 100x). Tolerance is relative to the
-// box's diagonal (DESIGN.md): it is scaled to ask for the same accuracy.
+// box's diagonal (DESIGN.md): it is scaled to ask for the same accuracy. Steps follow 3 times the
+// surface's extent (the tight box gives them 1.1 times): the polylines' chords shorten the
+// perimeters by up to 1.6e-4 instead of 1e-4.
 TEST(Extraction, EllipsoidInABoxFarLargerThanItKeepsItsRidges) {
   for (double k : {10.0, 100.0}) {
     SCOPED_TRACE(k);
     const Box box{{-1.2 * k, -2.5 * k, -0.4 * k}, {3.3 * k, 2.2 * k, 1.1 * k}};
     ExtractionOptions options;
     options.tolerance = 1e-6 / k;
-    check_ellipsoid(Frame{}, box, options);
+    check_ellipsoid(Frame{}, box, options, 3e-4);
   }
 }
 

@@ -10,7 +10,7 @@ struct ExtractionOptions {
   // Every output point has residual |phi| / |grad_S phi| / diagonal below this.
   double tolerance = 1e-6;
   // Largest step along a ridge (0: automatic, the smaller of size / 150 and two knot spans, where
-  // size is the diagonal, or 1.5 times the surface's extent when that is smaller).
+  // size is the diagonal, or 3 times the surface's extent when that is smaller).
   double max_step = 0;
   // Largest turning of the ridge tangent per step, radians: bounds the polyline's chord error.
   double max_turn = 0.03;

@@ -15,9 +15,11 @@ struct SurfaceExtentOptions {
 };
 
 // Automatic lengths (extract_ridges.cpp) take the smaller of the domain's diagonal and this many
-// times the extent's: a surface that fills its box keeps the domain's. Subdivision stops once
-// the extent is sure to stay above the domain's diagonal / this.
-constexpr double kExtentSizeFactor = 1.5;
+// times the extent's: a surface that fills its box keeps the domain's, and so do meshes, whose
+// field's box pads the mesh by 15 knots a side (at 1.5 the screwdriver's seeds and steps moved:
+// 331 ridges instead of 306). Subdivision stops once the extent is sure to stay above the
+// domain's diagonal / this.
+constexpr double kExtentSizeFactor = 3;
 
 // A box that contains every point of the surface in the retained cells: the union of the Bezier
 // sub-boxes (cells halved per axis by de Casteljau, those whose coefficients straddle the
