@@ -2,12 +2,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <mutex>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "ridges/error.hpp"
 #include "ridges/field/bspline_model_file.hpp"
 #include "ridges/field/dense_grid.hpp"
 #include "ridges/readers/load_source.hpp"
+#include "ridges/run/extraction_run.hpp"
+#include "support/meshed_surfaces.hpp"
 
 namespace ridges {
 namespace {
@@ -122,6 +128,49 @@ TEST(LoadSource, ExplainsMissingAndUnsupportedSources) {
   EXPECT_EQ(load_source(spec).surface.interior, Interior::Below);
   spec.iso = std::nan("");
   EXPECT_THROW(load_source(spec), Error);
+}
+
+}  // namespace
+}  // namespace ridges
+
+namespace ridges {
+namespace {
+
+// The progress bar: a mesh is fitted while it loads (most of its time), so loading takes 70 % of
+// the bar; a polynomial loads at once and takes 10 %. Reports never go back.
+std::vector<std::pair<std::string, double>> progress_of(const RunRequest& request) {
+  std::vector<std::pair<std::string, double>> seen;
+  std::mutex m;
+  const RunControl control(nullptr, [&](const char* stage, double f) {
+    const std::lock_guard<std::mutex> lock(m);
+    seen.emplace_back(stage, f);
+  });
+  run_extraction(request, control);
+  return seen;
+}
+
+double where_stage_starts(const std::vector<std::pair<std::string, double>>& seen,
+                          const std::string& stage) {
+  for (const auto& [s, f] : seen)
+    if (s == stage) return f;
+  return -1;
+}
+
+TEST(RunExtraction, MeshesGiveMostOfTheProgressBarToTheirFit) {
+  RunRequest mesh;
+  mesh.mesh = test::meshed_ellipsoid(3, 2, 1, 30);
+  RunRequest polynomial;
+  polynomial.spec.polynomial = "x^2/9+y^2/4+z^2-1";
+  polynomial.spec.box = Box{{-3.3, -2.2, -1.1}, {3.3, 2.2, 1.1}};
+  for (const auto& [request, load_end] : {std::pair{&mesh, 0.7}, std::pair{&polynomial, 0.1}}) {
+    const auto seen = progress_of(*request);
+    EXPECT_DOUBLE_EQ(where_stage_starts(seen, "cells"), load_end);
+    EXPECT_EQ(seen.back().second, 1.0);
+    // Stages run in order; within the parallel stages reports may interleave, so only the
+    // stage starts are checked for order.
+    EXPECT_LT(where_stage_starts(seen, "loading"), where_stage_starts(seen, "cells"));
+    EXPECT_LT(where_stage_starts(seen, "cells"), where_stage_starts(seen, "tracing"));
+  }
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "ridges/error.hpp"
 #include "ridges/extract/extract_ridges.hpp"
 #include "ridges/extract/surface_extent.hpp"
+#include "ridges/readers/file_type.hpp"
 #include "ridges/readers/mesh_source.hpp"
 #include "ridges/run/settings.hpp"
 
@@ -57,7 +58,11 @@ ExtractionOptions options_for_source(ExtractionOptions base, const LoadedSource&
 RunResult run_extraction(const RunRequest& request, const RunControl& control) {
   validate_run_request(request);
   // Loading and meshing take a share of the progress bar; extraction takes the rest.
-  const double load_end = 0.1, extract_end = request.surface_mesh ? 0.9 : 1.0;
+  // Meshes and point clouds are fitted while loading, which is most of their time (camel: 9 s of
+  // 11): they get most of the bar, files that are read as they are a tenth.
+  const bool fitted = request.mesh || file_type(request.spec.path) == FileType::Mesh ||
+                      file_type(request.spec.path) == FileType::Points;
+  const double load_end = fitted ? 0.7 : 0.1, extract_end = request.surface_mesh ? 0.9 : 1.0;
   const RunControl loading = control.part(0, load_end);
   loading.report("loading", 0);
   loading.check();

@@ -59,7 +59,8 @@ void validate_run_request(const RunRequest& request);
 ExtractionOptions options_for_source(ExtractionOptions base, const LoadedSource& source);
 
 // Throws ridges::Error for bad input and ridges::Cancelled through `control`, whose progress
-// runs over loading (0..0.1), extraction and the optional isosurface (the last 0.1).
+// runs over loading (0..0.1; 0..0.7 for meshes and point clouds, which are fitted while
+// loading), extraction and the optional isosurface (the last 0.1).
 RunResult run_extraction(const RunRequest& request, const RunControl& control = {});
 
 }  // namespace ridges
