@@ -8,8 +8,8 @@
 #include "memory_guard.hpp"
 #include "mesh_grids.hpp"
 #include "ridges/error.hpp"
+#include "ridges/field/coefficient_source.hpp"
 #include "ridges/field/dense_grid.hpp"
-#include "ridges/fit/band_coefficients.hpp"
 
 namespace ridges {
 
@@ -64,8 +64,9 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
   FittedField out;
   out.samples = samples.size();
   out.report = fit_spline(grid, samples, options, control);
-  auto coefficients =
-      std::make_shared<BandCoefficients>(grid.size, std::move(grid.values), grid.free);
+  // A dense store: surface_cells bounds all its blocks in one pass (dense_values()), so the
+  // fit's band is not needed once the fit is done.
+  auto coefficients = std::make_shared<DenseCoefficients>(grid.size, std::move(grid.values));
   out.field = std::make_shared<BSplineField>(
       make_uniform_field(coefficients, {h, h, h}, grid.origin, degree));
   return out;
