@@ -65,7 +65,7 @@ StagePlan plan_stages(const BSplineField& field, const Box& extent,
                       const ExtractionOptions& options) {
   StagePlan plan;
   const double diagonal = plan.diagonal = field.domain().diagonal();
-  const double size = std::min(diagonal, kExtentSizeFactor * extent.diagonal());
+  const double size = automatic_size(field.domain(), extent);
   const double knot_span = smallest_knot_span(field);
   const double max_step =
       options.max_step > 0 ? options.max_step * diagonal : std::min(size / 150, 2 * knot_span);

@@ -146,14 +146,10 @@ SeedSet find_seeds(const Surface& s, const SurfaceCells& cells, const SeedOption
   for (const Index3& cell : cells.retained) {
     // The cell, cut down to the surface's extent (widened by a spacing so that the lattice's
     // outer planes stay off the surface): a polynomial's single cell can be far larger.
-    Box box;
+    Box box = f.cell_box(cell);
     Index3 sub;
     bool empty = false;
     for (int a = 0; a < 3; ++a) {
-      const KnotVector& kv = f.knots(a);
-      const int span = kv.cell_span(cell[a]);
-      box.lo[a] = kv.knots()[span];
-      box.hi[a] = kv.knots()[span + 1];
       if (options.extent) {
         box.lo[a] = std::max(box.lo[a], options.extent->lo[a] - options.spacing);
         box.hi[a] = std::min(box.hi[a], options.extent->hi[a] + options.spacing);

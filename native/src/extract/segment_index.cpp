@@ -24,7 +24,8 @@ void SegmentIndex::add_polyline(const std::vector<Vec3>& points, int ridge_id) {
     }
     for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
       for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
-        for (std::int64_t z = lo[2]; z <= hi[2]; ++z) cells_[spatial_hash_key(x, y, z)].push_back(id);
+        for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
+          cells_[spatial_hash_key(x, y, z)].push_back(id);
   }
 }
 

@@ -7,27 +7,18 @@ namespace ridges {
 
 namespace {
 
-Box cell_box(const BSplineField& f, const Index3& cell) {
-  Box b;
-  for (int a = 0; a < 3; ++a) {
-    const KnotVector& kv = f.knots(a);
-    const int span = kv.cell_span(cell[a]);
-    b.lo[a] = kv.knots()[span];
-    b.hi[a] = kv.knots()[span + 1];
+// The union of box_of(item) over a non-empty list.
+template <typename Items, typename BoxOf>
+Box union_of(const Items& items, const BoxOf& box_of) {
+  Box u = box_of(items.front());
+  for (const auto& item : items) {
+    const Box b = box_of(item);
+    for (int a = 0; a < 3; ++a) {
+      u.lo[a] = std::min(u.lo[a], b.lo[a]);
+      u.hi[a] = std::max(u.hi[a], b.hi[a]);
+    }
   }
-  return b;
-}
-
-void grow(Box& into, const Box& b, bool& empty) {
-  if (empty) {
-    into = b;
-    empty = false;
-    return;
-  }
-  for (int a = 0; a < 3; ++a) {
-    into.lo[a] = std::min(into.lo[a], b.lo[a]);
-    into.hi[a] = std::max(into.hi[a], b.hi[a]);
-  }
+  return u;
 }
 
 // The two halves of a tensor-product Bezier cell split at the middle of `axis` (de Casteljau at
@@ -65,25 +56,16 @@ std::pair<BezierCell, BezierCell> halve(const BezierCell& c, int axis) {
 Box surface_extent(const Surface& s, const SurfaceCells& cells,
                    const SurfaceExtentOptions& options) {
   const BSplineField& f = *s.field;
-  Box extent = f.domain();
-  bool empty = true;
-  if (cells.retained.empty()) return extent;
-  if (static_cast<long long>(cells.retained.size()) * 8 > options.max_boxes) {
-    for (const Index3& c : cells.retained) grow(extent, cell_box(f, c), empty);
-    return extent;
-  }
+  if (cells.retained.empty()) return f.domain();
+  if (static_cast<long long>(cells.retained.size()) * 8 > options.max_boxes)
+    return union_of(cells.retained, [&](const Index3& c) { return f.cell_box(c); });
   std::vector<BezierCell> live;
   for (const Index3& c : cells.retained) live.push_back(f.bezier_cell(c));
-  auto union_of = [](const std::vector<BezierCell>& boxes) {
-    Box u;
-    bool none = true;
-    for (const BezierCell& c : boxes) grow(u, c.box, none);
-    return u;
-  };
+  const auto box_of = [](const BezierCell& c) { return c.box; };
   for (int level = 0; level < options.max_levels; ++level) {
     // Finer levels shrink the union by less than one box per side: once even that cannot bring
     // its diagonal below the domain's / kExtentSizeFactor, the extent does not matter.
-    const Box now = union_of(live);
+    const Box now = union_of(live, box_of);
     Vec3 widest{0, 0, 0};
     for (const BezierCell& c : live)
       for (int a = 0; a < 3; ++a) widest[a] = std::max(widest[a], c.box.size()[a]);
@@ -108,7 +90,11 @@ Box surface_extent(const Surface& s, const SurfaceCells& cells,
     if (finer.empty() || static_cast<int>(finer.size()) > options.max_boxes) break;
     live.swap(finer);
   }
-  return union_of(live);
+  return union_of(live, box_of);
+}
+
+double automatic_size(const Box& domain, const Box& extent) {
+  return std::min(domain.diagonal(), kExtentSizeFactor * extent.diagonal());
 }
 
 }  // namespace ridges

@@ -126,18 +126,28 @@ FieldJet BSplineField::evaluate(Vec3 p, int max_order) const {
   return jet;
 }
 
-BezierCell BSplineField::bezier_cell(Index3 cell) const {
-  BezierCell out;
-  const double* m[3];
-  Index3 first, n;
+Box BSplineField::cell_box(Index3 cell) const {
+  Box box;
   for (int a = 0; a < 3; ++a) {
     const KnotVector& kv = knots_[a];
     if (cell[a] < 0 || cell[a] >= kv.num_cells())
       throw Error("cell index " + std::to_string(cell[a]) + " is out of range");
     const int span = kv.cell_span(cell[a]);
+    box.lo[a] = kv.knots()[span];
+    box.hi[a] = kv.knots()[span + 1];
+  }
+  return box;
+}
+
+BezierCell BSplineField::bezier_cell(Index3 cell) const {
+  BezierCell out;
+  out.box = cell_box(cell);  // checks the index
+  const double* m[3];
+  Index3 first, n;
+  for (int a = 0; a < 3; ++a) {
+    const KnotVector& kv = knots_[a];
+    const int span = kv.cell_span(cell[a]);
     out.degree[a] = kv.degree();
-    out.box.lo[a] = kv.knots()[span];
-    out.box.hi[a] = kv.knots()[span + 1];
     first[a] = span - kv.degree();
     n[a] = kv.degree() + 1;
     m[a] = extraction_[a].data() + static_cast<std::size_t>(cell[a]) * n[a] * n[a];

@@ -26,11 +26,10 @@ SurfaceMesh isosurface_mesh(const Surface& surface, const SurfaceCells& cells, d
   // and that cap is dropped below.
   for (const Index3& cell : cells.retained) {
     int lo[3], hi[3];
+    const Box box = f.cell_box(cell);
     for (int a = 0; a < 3; ++a) {
-      const int span = f.knots(a).cell_span(cell[a]);
-      const double c0 = f.knots(a).knots()[span], c1 = f.knots(a).knots()[span + 1];
-      lo[a] = static_cast<int>(std::floor((c0 - domain.lo[a]) / spacing)) - 1;
-      hi[a] = static_cast<int>(std::ceil((c1 - domain.lo[a]) / spacing)) + 1;
+      lo[a] = static_cast<int>(std::floor((box.lo[a] - domain.lo[a]) / spacing)) - 1;
+      hi[a] = static_cast<int>(std::ceil((box.hi[a] - domain.lo[a]) / spacing)) + 1;
     }
     for (int k = lo[2]; k <= hi[2]; ++k)
       for (int j = lo[1]; j <= hi[1]; ++j)

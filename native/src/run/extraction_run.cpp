@@ -19,7 +19,7 @@ namespace {
 // Sample spacing for the isosurface mesh: the knot spacing (a polynomial's single patch: the
 // surface's extent / 128).
 double surface_mesh_spacing(const BSplineField& f, const Box& extent) {
-  double spacing = std::min(f.domain().diagonal(), kExtentSizeFactor * extent.diagonal()) / 128;
+  double spacing = automatic_size(f.domain(), extent) / 128;
   for (int a = 0; a < 3; ++a)
     spacing = std::min(spacing, (f.knots(a).hi() - f.knots(a).lo()) / f.knots(a).num_cells());
   return spacing;
@@ -60,8 +60,8 @@ RunResult run_extraction(const RunRequest& request, const RunControl& control) {
   // Loading and meshing take a share of the progress bar; extraction takes the rest.
   // Meshes and point clouds are fitted while loading, which is most of their time (camel: 9 s of
   // 11): they get most of the bar, files that are read as they are a tenth.
-  const bool fitted = request.mesh || file_type(request.spec.path) == FileType::Mesh ||
-                      file_type(request.spec.path) == FileType::Points;
+  const FileType type = file_type(request.spec.path);
+  const bool fitted = request.mesh || type == FileType::Mesh || type == FileType::Points;
   const double load_end = fitted ? 0.7 : 0.1, extract_end = request.surface_mesh ? 0.9 : 1.0;
   const RunControl loading = control.part(0, load_end);
   loading.report("loading", 0);

@@ -24,9 +24,11 @@ constexpr double kExtentSizeFactor = 3;
 // A box that contains every point of the surface in the retained cells: the union of the Bezier
 // sub-boxes (cells halved per axis by de Casteljau, those whose coefficients straddle the
 // isovalue kept) at the finest level that keeps at most max_boxes of them, or at the level from
-// which it cannot matter. Many retained cells
-// (meshes, volumes): their union, no subdivision.
+// which it cannot matter. Many retained cells (meshes, volumes): their union, no subdivision.
 Box surface_extent(const Surface& s, const SurfaceCells& cells,
                    const SurfaceExtentOptions& options = {});
+
+// The size automatic lengths follow: min(domain diagonal, kExtentSizeFactor x extent diagonal).
+double automatic_size(const Box& domain, const Box& extent);
 
 }  // namespace ridges

@@ -43,6 +43,8 @@ class BSplineField {
   double value(Vec3 p) const { return evaluate(p, 0).value(); }
 
   Index3 num_cells() const;
+  // The box of a knot-span cell (0 .. num_cells()-1 per axis); throws ridges::Error outside.
+  Box cell_box(Index3 cell) const;
   BezierCell bezier_cell(Index3 cell) const;
 
  private:
