@@ -12,54 +12,55 @@ namespace ridges {
 
 namespace {
 
-// Bounds of every cell's coefficient block (cell c reads c .. c + degree per axis) from a dense
+// Bounds of every coefficient block (the block at c holds c .. c + degree per axis) from a dense
 // array: running minima and maxima along x and y per z layer, then along z per cell layer. The
 // floats are rounded outward, so the bounds only ever widen: a cell they keep is confirmed by
 // its Bezier range as before. One pass over the array instead of a gather of (degree+1)^3 per
-// cell (a CT head's 7M cells spent more time gathering than the extraction spent tracing).
+// cell (with the Bezier matrices computed once per cell, the CT head's 6.5M-cell stage went
+// from 7.2 to 1.3 s).
 class DenseBlockBounds {
  public:
   DenseBlockBounds(const std::vector<double>& v, Index3 n, Index3 deg, const RunControl& control)
-      : cells_{n[0] - deg[0], n[1] - deg[1], n[2] - deg[2]}, deg_(deg) {
+      : blocks_{n[0] - deg[0], n[1] - deg[1], n[2] - deg[2]}, deg_(deg) {
     // Indexed by a block's first coefficient (cell_span - degree), so repeated knots work too.
-    const std::size_t layer = static_cast<std::size_t>(cells_[0]) * cells_[1];
+    const std::size_t layer = static_cast<std::size_t>(blocks_[0]) * blocks_[1];
     lo_.resize(layer * n[2]);
     hi_.resize(layer * n[2]);
     tbb::parallel_for(0, n[2], [&](int z) {
       control.check();
-      std::vector<float> row_lo(static_cast<std::size_t>(cells_[0]) * n[1]), row_hi(row_lo.size());
+      std::vector<float> row_lo(static_cast<std::size_t>(blocks_[0]) * n[1]), row_hi(row_lo.size());
       for (int y = 0; y < n[1]; ++y) {
         const double* row = v.data() + static_cast<std::size_t>(n[0]) * (y + std::size_t(n[1]) * z);
-        for (int x = 0; x < cells_[0]; ++x) {
+        for (int x = 0; x < blocks_[0]; ++x) {
           double a = row[x], b = row[x];
           for (int d = 1; d <= deg[0]; ++d) {
             a = std::min(a, row[x + d]);
             b = std::max(b, row[x + d]);
           }
-          row_lo[x + std::size_t(cells_[0]) * y] = down(a);
-          row_hi[x + std::size_t(cells_[0]) * y] = up(b);
+          row_lo[x + std::size_t(blocks_[0]) * y] = down(a);
+          row_hi[x + std::size_t(blocks_[0]) * y] = up(b);
         }
       }
       float* out_lo = lo_.data() + layer * z;
       float* out_hi = hi_.data() + layer * z;
-      for (int y = 0; y < cells_[1]; ++y)
-        for (int x = 0; x < cells_[0]; ++x) {
-          float a = row_lo[x + std::size_t(cells_[0]) * y],
-                b = row_hi[x + std::size_t(cells_[0]) * y];
+      for (int y = 0; y < blocks_[1]; ++y)
+        for (int x = 0; x < blocks_[0]; ++x) {
+          float a = row_lo[x + std::size_t(blocks_[0]) * y],
+                b = row_hi[x + std::size_t(blocks_[0]) * y];
           for (int d = 1; d <= deg[1]; ++d) {
-            a = std::min(a, row_lo[x + std::size_t(cells_[0]) * (y + d)]);
-            b = std::max(b, row_hi[x + std::size_t(cells_[0]) * (y + d)]);
+            a = std::min(a, row_lo[x + std::size_t(blocks_[0]) * (y + d)]);
+            b = std::max(b, row_hi[x + std::size_t(blocks_[0]) * (y + d)]);
           }
-          out_lo[x + std::size_t(cells_[0]) * y] = a;
-          out_hi[x + std::size_t(cells_[0]) * y] = b;
+          out_lo[x + std::size_t(blocks_[0]) * y] = a;
+          out_hi[x + std::size_t(blocks_[0]) * y] = b;
         }
     });
   }
 
   // Whether the block starting at coefficient (x, y, z) may straddle iso.
   bool may_straddle(int x, int y, int z, double iso) const {
-    const std::size_t layer = static_cast<std::size_t>(cells_[0]) * cells_[1];
-    const std::size_t at = x + static_cast<std::size_t>(cells_[0]) * y;
+    const std::size_t layer = static_cast<std::size_t>(blocks_[0]) * blocks_[1];
+    const std::size_t at = x + static_cast<std::size_t>(blocks_[0]) * y;
     float a = lo_[at + layer * z], b = hi_[at + layer * z];
     for (int d = 1; d <= deg_[2]; ++d) {
       a = std::min(a, lo_[at + layer * (z + d)]);
@@ -78,7 +79,7 @@ class DenseBlockBounds {
     return f >= v ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
   }
 
-  Index3 cells_, deg_;
+  Index3 blocks_, deg_;
   std::vector<float> lo_, hi_;
 };
 
