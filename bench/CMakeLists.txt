@@ -12,3 +12,5 @@ target_link_libraries(bench_rotation_invariance PRIVATE ridges_run ridges_warnin
 add_executable(bench_block_average block_average.cpp)
 target_include_directories(bench_block_average PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(bench_block_average PRIVATE ridges_run ridges_warnings)
+add_executable(bench_spline_fit spline_fit.cpp)
+target_link_libraries(bench_spline_fit PRIVATE ridges_fit ridges_warnings)

@@ -29,7 +29,8 @@ ridges_library(ridges_field
   src/field/bspline_model_file.cpp)
 target_link_libraries(ridges_field PUBLIC ridges_base)
 
-ridges_library(ridges_fit src/fit/spline_fit.cpp src/fit/surface_samples.cpp
+ridges_library(ridges_fit src/fit/spline_fit.cpp src/fit/basis_contraction.cpp
+  src/fit/surface_samples.cpp
   src/fit/mesh_measures.cpp src/fit/point_samples.cpp)
 target_link_libraries(ridges_fit PUBLIC ridges_field TBB::tbb PRIVATE Eigen3::Eigen)
 

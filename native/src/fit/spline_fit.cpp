@@ -1,5 +1,7 @@
 #include "ridges/fit/spline_fit.hpp"
 
+#include "basis_contraction.hpp"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -7,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <tuple>
 
 #include "ridges/error.hpp"
 #include "ridges/field/dense_grid.hpp"
@@ -15,74 +18,11 @@ namespace ridges {
 
 namespace {
 
-constexpr int kMaxN = kMaxDegree + 1;
-constexpr int kOrders = 4;  // value, first, second and third derivatives
-
-// Per sample: the first coefficient of its block and, per axis, the n basis functions and their
-// first three derivatives (computed once; every iteration reuses them).
-struct SampleBasis {
-  Index3 first{};
-  double b[3][kOrders][kMaxN] = {};
-};
-
-using Derivatives = double[kOrders][kOrders][kOrders];  // [a][b][c], a + b + c <= 3 used
-
-// Field derivatives d/dx^a dy^b dz^c from a coefficient block (n^3, x fastest).
-void contract(const double* c, const SampleBasis& s, int n, Derivatives& d) {
-  double t1[kOrders][kMaxN][kMaxN];
-  for (int a = 0; a < kOrders; ++a)
-    for (int k = 0; k < n; ++k)
-      for (int j = 0; j < n; ++j) {
-        const double* row = c + (k * n + j) * n;
-        double sum = 0;
-        for (int i = 0; i < n; ++i) sum += row[i] * s.b[0][a][i];
-        t1[a][k][j] = sum;
-      }
-  double t2[kOrders][kOrders][kMaxN];
-  for (int a = 0; a < kOrders; ++a)
-    for (int bb = 0; a + bb < kOrders; ++bb)
-      for (int k = 0; k < n; ++k) {
-        double sum = 0;
-        for (int j = 0; j < n; ++j) sum += t1[a][k][j] * s.b[1][bb][j];
-        t2[a][bb][k] = sum;
-      }
-  for (int a = 0; a < kOrders; ++a)
-    for (int bb = 0; a + bb < kOrders; ++bb)
-      for (int cc = 0; a + bb + cc < kOrders; ++cc) {
-        double sum = 0;
-        for (int k = 0; k < n; ++k) sum += t2[a][bb][k] * s.b[2][cc][k];
-        d[a][bb][cc] = sum;
-      }
-}
-
-// The transpose of contract: adds sum_abc g[a][b][c] * (basis product) to the block `out`.
-void expand(const Derivatives& g, const SampleBasis& s, int n, double* out) {
-  double u2[kOrders][kOrders][kMaxN];
-  for (int a = 0; a < kOrders; ++a)
-    for (int bb = 0; a + bb < kOrders; ++bb)
-      for (int k = 0; k < n; ++k) {
-        double sum = 0;
-        for (int cc = 0; a + bb + cc < kOrders; ++cc) sum += g[a][bb][cc] * s.b[2][cc][k];
-        u2[a][bb][k] = sum;
-      }
-  double u1[kOrders][kMaxN][kMaxN];
-  for (int a = 0; a < kOrders; ++a)
-    for (int k = 0; k < n; ++k)
-      for (int j = 0; j < n; ++j) {
-        double sum = 0;
-        for (int bb = 0; a + bb < kOrders; ++bb) sum += u2[a][bb][k] * s.b[1][bb][j];
-        u1[a][k][j] = sum;
-      }
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j) {
-      double* row = out + (k * n + j) * n;
-      for (int i = 0; i < n; ++i) {
-        double sum = 0;
-        for (int a = 0; a < kOrders; ++a) sum += u1[a][k][j] * s.b[0][a][i];
-        row[i] += sum;
-      }
-    }
-}
+using fit_kernel::BlockRows;
+using fit_kernel::Derivatives;
+using fit_kernel::kMaxN;
+using fit_kernel::kOrders;
+using fit_kernel::SampleBasis;
 
 // 3! / (a! b! c!): how often d^3 f / dx^a dy^b dz^c appears in the full third-derivative
 // tensor, so that the penalty is its squared Frobenius norm (rotation invariant). (Only the
@@ -100,26 +40,28 @@ class FitProblem {
   // takes long enough for a user to notice (Esc in Blender).
   FitProblem(const FitGrid& grid, const std::vector<FitSample>& samples, const SplineFitOptions& o,
              const RunControl& control)
-      : grid_(grid), samples_(samples), control_(control), n_(grid.degree + 1) {
+      : grid_(grid), control_(control), n_(grid.degree + 1) {
     const double h = grid.spacing;
     // In units of the feature scale, not of the knot spacing: the balance of the terms is then
     // the same on every level of the solver (with spacing^2, finer levels shrank the field).
     w_unit_ = o.unit_gradient * o.feature_scale * o.feature_scale;
     w_third_ = o.smoothness * std::pow(o.feature_scale / (2 * std::numbers::pi), 6);
     anchor_ = o.anchor * h * h;
-    slot_.assign(grid.values.size(), -1);
     for (std::size_t i = 0; i < grid.values.size(); ++i)
-      if (grid.free[i]) {
-        slot_[i] = static_cast<std::int64_t>(free_.size());
-        free_.push_back(i);
-      }
+      if (grid.free[i]) free_.push_back(i);
+    // Whole-grid images of the iterate and of N x: samples read and add their blocks as rows of
+    // n_ neighbours (a lookup of each coefficient's slot took a third of the fit's time).
+    rows_.y_stride = static_cast<std::size_t>(grid.size[0]);
+    rows_.z_stride = rows_.y_stride * static_cast<std::size_t>(grid.size[1]);
+    in_.assign(grid.values.size(), 0.0);
+    out_.assign(grid.values.size(), 0.0);
     const Box box =
         grid_field_domain(DenseGrid{grid.size, {h, h, h}, grid.origin, {}}, grid.degree);
     for (int a = 0; a < 3; ++a)
       knots_.push_back(KnotVector::uniform(grid.degree, grid.size[a], box.lo[a], box.hi[a]));
-    basis_.resize(samples.size());
+    std::vector<SampleBasis> basis(samples.size());
     tbb::parallel_for(std::size_t(0), samples.size(), [&](std::size_t i) {
-      SampleBasis& s = basis_[i];
+      SampleBasis& s = basis[i];
       double tmp[(KnotVector::kMaxDerivative + 1) * kMaxN];
       for (int a = 0; a < 3; ++a) {
         const KnotVector& kv = knots_[a];
@@ -128,50 +70,62 @@ class FitProblem {
         s.first[a] = kv.cell_span(cell) - grid.degree;
         for (int k = 0; k < kOrders; ++k)
           for (int j = 0; j < n_; ++j) s.b[a][k][j] = tmp[k * n_ + j];
+        if (a == 0)
+          for (int k = 0; k < kOrders; ++k)
+            for (int j = 0; j < n_; ++j) s.x[j][k] = tmp[k * n_ + j];
       }
     });
-    // Samples by column (a square of n_ x n_ block starts in y and z), in index order within a
-    // column.
+    // Samples stored by column (a square of n_ x n_ block starts in y and z), and by block
+    // within a column: every pass then reads samples and coefficients in memory order (in the
+    // input's order, cache misses took a quarter of the fit's time).
     columns_y_ = grid.size[1] / n_ + 1;
     const int columns = columns_y_ * (grid.size[2] / n_ + 1);
+    std::vector<std::size_t> order(samples.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    const auto key = [&](std::size_t i) {
+      const Index3& f = basis[i].first;
+      return std::make_tuple(column_of(basis[i]), f[2], f[1], f[0], i);
+    };
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+    basis_.resize(order.size());
+    samples_.resize(order.size());
     column_start_.assign(columns + 1, 0);
-    for (const SampleBasis& b : basis_) ++column_start_[column_of(b) + 1];
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      basis_[k] = basis[order[k]];
+      samples_[k] = samples[order[k]];
+      ++column_start_[column_of(basis_[k]) + 1];
+    }
     for (int c = 0; c < columns; ++c) column_start_[c + 1] += column_start_[c];
-    std::vector<std::size_t> fill(column_start_.begin(), column_start_.end() - 1);
-    by_column_.resize(basis_.size());
-    for (std::size_t i = 0; i < basis_.size(); ++i) by_column_[fill[column_of(basis_[i])]++] = i;
   }
 
   std::size_t unknowns() const { return free_.size(); }
 
-  // y = N x (the normal equations' matrix on the free coefficients).
+  // y = N x (the normal equations' matrix on the free coefficients). Not thread-safe: one
+  // problem, one caller (it uses the whole-grid buffers).
   void apply(const std::vector<double>& x, std::vector<double>& y) const {
-    accumulate(
-        [&](std::size_t index) {
-          const std::int64_t s = slot_[index];
-          return s < 0 ? 0.0 : x[s];
-        },
-        false, y);
-    for (std::size_t i = 0; i < y.size(); ++i) y[i] += anchor_ * x[i];
+    for (std::size_t i = 0; i < free_.size(); ++i) in_[free_[i]] = x[i];  // the rest stay 0
+    accumulate(in_.data(), false);
+    y.resize(free_.size());
+    for (std::size_t i = 0; i < y.size(); ++i) y[i] = out_[free_[i]] + anchor_ * x[i];
   }
 
   // -(gradient of the energy) at the start values: the right-hand side for the change.
   void right_hand_side(std::vector<double>& y) const {
-    accumulate([&](std::size_t index) { return grid_.values[index]; }, true, y);
-    for (double& v : y) v = -v;
+    accumulate(grid_.values.data(), true);
+    y.resize(free_.size());
+    for (std::size_t i = 0; i < y.size(); ++i) y[i] = -out_[free_[i]];
   }
 
   // Jacobi preconditioner: the diagonal of N.
   std::vector<double> diagonal() const {
-    std::vector<double> d(free_.size(), anchor_);
+    std::fill(out_.begin(), out_.end(), 0.0);
     scatter([&](std::size_t i) {
       const SampleBasis& s = basis_[i];
       const double w = samples_[i].weight;
       for (int k = 0; k < n_; ++k)
         for (int j = 0; j < n_; ++j)
           for (int q = 0; q < n_; ++q) {
-            const std::int64_t slot = slot_[index(s.first, q, j, k)];
-            if (slot < 0) continue;
             double sum = 0;
             for (int a = 0; a < kOrders; ++a)
               for (int b = 0; a + b < kOrders; ++b)
@@ -184,9 +138,11 @@ class FitProblem {
                   const double v = s.b[0][a][q] * s.b[1][b][j] * s.b[2][c][k];
                   sum += weight * v * v;
                 }
-            d[slot] += w * sum;
+            out_[index(s.first, q, j, k)] += w * sum;
           }
     });
+    std::vector<double> d(free_.size());
+    for (std::size_t i = 0; i < d.size(); ++i) d[i] = anchor_ + out_[free_[i]];
     return d;
   }
 
@@ -195,11 +151,8 @@ class FitProblem {
                SplineFitReport& report) const {
     std::vector<double> off(samples_.size());
     tbb::parallel_for(std::size_t(0), samples_.size(), [&](std::size_t i) {
-      double c[kMaxN * kMaxN * kMaxN];
-      gather(
-          basis_[i].first, [&](std::size_t index) { return values[index]; }, c);
       Derivatives d;
-      contract(c, basis_[i], n_, d);
+      fit_kernel::contract(values.data(), rows_, basis_[i], n_, d);
       const double g =
           std::sqrt(d[1][0][0] * d[1][0][0] + d[0][1][0] * d[0][1][0] + d[0][0][1] * d[0][0][1]);
       off[i] = std::abs(d[0][0][0]) / std::max(g, 1e-300);
@@ -226,13 +179,6 @@ class FitProblem {
                 static_cast<std::size_t>(grid_.size[1]) * static_cast<std::size_t>(first[2] + k));
   }
 
-  template <typename Value>
-  void gather(const Index3& first, const Value& value, double* c) const {
-    for (int k = 0; k < n_; ++k)
-      for (int j = 0; j < n_; ++j)
-        for (int i = 0; i < n_; ++i) *c++ = value(index(first, i, j, k));
-  }
-
   int column_of(const SampleBasis& b) const {
     return b.first[2] / n_ * columns_y_ + b.first[1] / n_;
   }
@@ -251,22 +197,19 @@ class FitProblem {
       tbb::parallel_for(0, ny * nz, [&](int task) {
         control_.check();
         const int c = (2 * (task / ny) + pz) * columns_y_ + 2 * (task % ny) + py;
-        for (std::size_t k = column_start_[c]; k < column_start_[c + 1]; ++k) add(by_column_[k]);
+        for (std::size_t k = column_start_[c]; k < column_start_[c + 1]; ++k) add(k);
       });
     }
   }
 
-  // y = sum over samples of A_s^T W_s (A_s c - targets), c given by `value`.
-  template <typename Value>
-  void accumulate(const Value& value, bool targets, std::vector<double>& y) const {
-    y.assign(free_.size(), 0.0);
+  // out_ = sum over samples of A_s^T W_s (A_s c - targets), c the whole-grid `values`.
+  void accumulate(const double* values, bool targets) const {
+    std::fill(out_.begin(), out_.end(), 0.0);
     scatter([&](std::size_t i) {
-      double c[kMaxN * kMaxN * kMaxN], back[kMaxN * kMaxN * kMaxN];
       const SampleBasis& s = basis_[i];
       const FitSample& sample = samples_[i];
-      gather(s.first, value, c);
       Derivatives d, g = {};
-      contract(c, s, n_, d);
+      fit_kernel::contract(values, rows_, s, n_, d);
       const double w = sample.weight;
       g[0][0][0] = w * d[0][0][0];
       const Vec3 grad{d[1][0][0], d[0][1][0], d[0][0][1]};
@@ -280,29 +223,22 @@ class FitProblem {
           const int cc = 3 - a - b;
           g[a][b][cc] = w * w_third_ * multiplicity(a, b, cc) * d[a][b][cc];
         }
-      std::fill(back, back + n_ * n_ * n_, 0.0);
-      expand(g, s, n_, back);
-      const double* v = back;
-      for (int k = 0; k < n_; ++k)
-        for (int j = 0; j < n_; ++j)
-          for (int q = 0; q < n_; ++q, ++v) {
-            const std::int64_t slot = slot_[index(s.first, q, j, k)];
-            if (slot >= 0) y[slot] += *v;
-          }
+      fit_kernel::expand(g, s, n_, rows_, out_.data());
     });
   }
 
   const FitGrid& grid_;
-  const std::vector<FitSample>& samples_;
+  std::vector<FitSample> samples_;  // in basis_'s order
   const RunControl& control_;
   int n_;
   double w_unit_ = 0, w_third_ = 0, anchor_ = 0;
-  std::vector<std::int64_t> slot_;
+  BlockRows rows_;
+  mutable std::vector<double> in_, out_;  // whole-grid images (see apply)
   std::vector<std::size_t> free_;
   std::vector<KnotVector> knots_;
   std::vector<SampleBasis> basis_;
   int columns_y_ = 1;
-  std::vector<std::size_t> column_start_, by_column_;  // samples grouped by scatter() column
+  std::vector<std::size_t> column_start_;  // first sample of each scatter() column
 };
 
 double dot_product(const std::vector<double>& a, const std::vector<double>& b) {

@@ -28,7 +28,10 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
   grid.origin = {h * offset.x(), h * offset.y(), h * offset.z()};
   grid.degree = degree;
   const double count = static_cast<double>(dim.x()) * dim.y() * dim.z();
-  check_memory(count * 25.0 + samples.size() * 900.0, "mesh: fitting the field",
+  // Per coefficient: value, free flag and the solver's two whole-grid images (25 bytes), and its
+  // six vectors on the free ones (about a third of the box here); per sample: a copy and its
+  // basis values (spline_fit.cpp).
+  check_memory(count * 41.0 + samples.size() * 1200.0, "mesh: fitting the field",
                "use a larger --scale or a lower --resolution");
   grid.values.resize(static_cast<std::size_t>(count));
   grid.free.resize(grid.values.size());
