@@ -1,5 +1,6 @@
 """Blender's primitives, exported to OBJ by Blender itself, through `ridges extract` at its
-defaults: spheres have no ridges and say so; the default cube has its 12 edge crests.
+defaults: spheres have no ridges and say so; the default cube has crests along its 12 edges
+and nowhere else.
     python3 test_primitives.py BLENDER RIDGES_CLI"""
 import json
 import os
@@ -8,6 +9,45 @@ import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def edge_crests(ridges, near=0.1, bins=32):
+    """For each of the default cube's 12 edges (|the other two coordinates| = 1), the share of
+    its middle part (|t| <= 0.8: the corners are rounded) that crest segments of max ridges run
+    along, within `near`; and how many crest points lie near no edge. Counting whole ridges
+    instead would also judge where a ridge ends at the corners (a corner of the fitted cube is a
+    degenerate umbilic, found at some corners and not at others: see the session 8 note)."""
+    edges = []
+    for axis in range(3):
+        a, b = [k for k in range(3) if k != axis]
+        edges += [(axis, {a: sa, b: sb}) for sa in (-1, 1) for sb in (-1, 1)]
+
+    def edge_of(p):
+        for e, (_, fixed) in enumerate(edges):
+            if all(abs(p[k] - v) < near for k, v in fixed.items()):
+                return e
+        return None
+
+    hit = [[False] * bins for _ in edges]
+    stray = crest = 0
+    for r in ridges:
+        if r["curvature"] != "max":
+            continue
+        points, classes = r["points"], r["class"]
+        for i, p in enumerate(points):
+            if classes[i] != "crest":
+                continue
+            crest += 1
+            e = edge_of(p)
+            if e is None:
+                stray += 1
+            elif i + 1 < len(points) and classes[i + 1] == "crest" and edge_of(points[i + 1]) == e:
+                axis = edges[e][0]
+                lo, hi = sorted((p[axis], points[i + 1][axis]))
+                for k in range(bins):
+                    if lo <= -0.8 + 1.6 * (k + 0.5) / bins <= hi:
+                        hit[e][k] = True
+    return [round(sum(h) / bins, 2) for h in hit], stray, crest
 
 
 def main():
@@ -33,10 +73,10 @@ def main():
                 if not any("sphere" in n for n in result["stats"]["notes"]):
                     failures.append(f"{name}: no note says it is a sphere: {result['stats']['notes']}")
             else:
-                long_crests = [r for r in ridges if r["curvature"] == "max" and r["length"] > 1.5
-                               and r["class"].count("crest") > 0.8 * len(r["class"])]
-                if len(long_crests) != 12:
-                    failures.append(f"cube: {len(long_crests)} edge crests, not 12")
+                coverage, stray, crest = edge_crests(ridges)
+                if min(coverage) < 0.9 or stray > 0.02 * crest:
+                    failures.append(f"cube: crest cover of its 12 edges {coverage} (need 0.9 "
+                                    f"each), {stray} of {crest} crest points off the edges")
             print(f"{name}: {len(ridges)} ridges, {len(result['umbilics'])} umbilics")
         if failures:
             print("\n".join(failures))
