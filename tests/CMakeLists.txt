@@ -13,7 +13,8 @@ add_executable(ridges_tests
   test_real_data_in.cpp
   test_fit.cpp
   test_volume_noise.cpp
-  test_isosurface_mesh.cpp)
+  test_isosurface_mesh.cpp
+  test_open_mesh.cpp)
 target_include_directories(ridges_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ridges_tests PRIVATE ridges_output ridges_run OpenVDB::openvdb GTest::gtest_main ridges_warnings)
 gtest_discover_tests(ridges_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)

@@ -3,6 +3,8 @@
 #include <openvdb/tools/Interpolation.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "memory_guard.hpp"
@@ -13,8 +15,67 @@
 
 namespace ridges {
 
+namespace {
+
+// Outside +1, inside -1 (winding number 1), and in between across the 1/2 level where the
+// winding number closes a hole: there it varies smoothly, and with it the field's start values.
+double side(double winding) {
+  return std::clamp(4 * (0.5 - winding), -1.0, 1.0);
+}
+
+// Signs the unsigned distances of `grid` by the winding number: exactly on the narrow band (the
+// free coefficients, where it jumps across the mesh), interpolated from every kStride-th
+// coefficient elsewhere. That is safe: a coefficient off the band lies farther from the mesh
+// than the band's half width (degree + 3 knots), more than the diagonal of a coarse cell (about
+// 7 knots), so the cell's corners lie on its side of the mesh, where the number is smooth.
+void sign_by_winding(const WindingNumber& winding, FitGrid& grid, const RunControl& control) {
+  constexpr int kStride = 4;
+  Index3 coarse;
+  for (int a = 0; a < 3; ++a) coarse[a] = (grid.size[a] - 1) / kStride + 2;
+  const auto position = [&](double i, double j, double k) {
+    return grid.origin + grid.spacing * Vec3{i, j, k};
+  };
+  std::vector<double> w(static_cast<std::size_t>(coarse[0]) * coarse[1] * coarse[2]);
+  const auto cw = [&](int i, int j, int k) -> double& {
+    return w[i +
+             static_cast<std::size_t>(coarse[0]) * (j + static_cast<std::size_t>(coarse[1]) * k)];
+  };
+  tbb::parallel_for(0, coarse[2], [&](int k) {
+    control.check();
+    for (int j = 0; j < coarse[1]; ++j)
+      for (int i = 0; i < coarse[0]; ++i)
+        cw(i, j, k) = winding.at(position(kStride * i, kStride * j, kStride * k));
+  });
+  tbb::parallel_for(0, grid.size[2], [&](int k) {
+    control.check();
+    for (int j = 0; j < grid.size[1]; ++j)
+      for (int i = 0; i < grid.size[0]; ++i) {
+        const std::size_t at = i + static_cast<std::size_t>(grid.size[0]) *
+                                       (j + static_cast<std::size_t>(grid.size[1]) * k);
+        double number;
+        if (grid.free[at]) {
+          number = winding.at(position(i, j, k));
+        } else {
+          const int ci = i / kStride, cj = j / kStride, ck = k / kStride;
+          const double fx = (i % kStride) / double(kStride), fy = (j % kStride) / double(kStride),
+                       fz = (k % kStride) / double(kStride);
+          number = 0;
+          for (int c = 0; c < 8; ++c) {
+            const int dx = c & 1, dy = (c >> 1) & 1, dz = c >> 2;
+            number += (dx ? fx : 1 - fx) * (dy ? fy : 1 - fy) * (dz ? fz : 1 - fz) *
+                      cw(ci + dx, cj + dy, ck + dz);
+          }
+        }
+        grid.values[at] = std::abs(grid.values[at]) * side(number);
+      }
+  });
+}
+
+}  // namespace
+
 FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSample> samples,
-                          double feature_scale, int degree, const RunControl& control) {
+                          double feature_scale, int degree, const RunControl& control,
+                          const WindingNumber* winding) {
   const double h = level_set.voxelSize()[0];
   const openvdb::CoordBBox active = level_set.evalActiveVoxelBoundingBox();
   if (active.empty()) throw Error("the distance field is empty");
@@ -49,18 +110,21 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
       }
   });
   control.check();
+  if (winding) sign_by_winding(*winding, grid, control);
 
-  // Normals up the distance gradient: the winding of a mesh may be inverted or mixed.
-  tbb::parallel_for(std::size_t(0), samples.size(), [&](std::size_t i) {
-    openvdb::FloatGrid::ConstAccessor acc = level_set.getConstAccessor();
-    openvdb::tools::GridSampler<openvdb::FloatGrid::ConstAccessor, openvdb::tools::BoxSampler>
-        sampler(acc, level_set.transform());
-    FitSample& s = samples[i];
-    const Vec3 a = s.position + 0.5 * h * s.normal, b = s.position - 0.5 * h * s.normal;
-    const double up = sampler.wsSample(openvdb::Vec3d(a.x, a.y, a.z)) -
-                      sampler.wsSample(openvdb::Vec3d(b.x, b.y, b.z));
-    if (up < 0) s.normal = -s.normal;
-  });
+  // Normals up the distance gradient: the winding of a closed mesh may be inverted or mixed.
+  // With `winding`, the mesh passed its orientation check and was wound outward: its normals hold.
+  if (!winding)
+    tbb::parallel_for(std::size_t(0), samples.size(), [&](std::size_t i) {
+      openvdb::FloatGrid::ConstAccessor acc = level_set.getConstAccessor();
+      openvdb::tools::GridSampler<openvdb::FloatGrid::ConstAccessor, openvdb::tools::BoxSampler>
+          sampler(acc, level_set.transform());
+      FitSample& s = samples[i];
+      const Vec3 a = s.position + 0.5 * h * s.normal, b = s.position - 0.5 * h * s.normal;
+      const double up = sampler.wsSample(openvdb::Vec3d(a.x, a.y, a.z)) -
+                        sampler.wsSample(openvdb::Vec3d(b.x, b.y, b.z));
+      if (up < 0) s.normal = -s.normal;
+    });
 
   SplineFitOptions options;
   options.feature_scale = feature_scale;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ridges/fit/spline_fit.hpp"
+#include "ridges/fit/winding_number.hpp"
 #include "ridges/readers/load_source.hpp"
 #include "ridges/readers/source_defaults.hpp"
 #include "ridges/run_control.hpp"
@@ -22,9 +23,13 @@ struct FittedField {
 
 // `level_set`: signed distances (interior below 0) on a linear transform of uniform voxels whose
 // narrow band covers every sample by more than the degree. The samples' normals are turned to
-// point up the level set's gradient. ridges::Cancelled through `control`.
+// point up the level set's gradient. With `winding` (open meshes), `level_set` is an unsigned
+// distance and the generalised winding number gives its sign, everywhere in the fit's box (also
+// where it closes the holes), and the samples' normals must already point out (the mesh wound
+// outward and checked). ridges::Cancelled through `control`.
 FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSample> samples,
-                          double feature_scale, int degree, const RunControl& control);
+                          double feature_scale, int degree, const RunControl& control,
+                          const WindingNumber* winding = nullptr);
 
 // A fitted field as a source of `kind` (Mesh or Points): iso and interior from the spec or the
 // kind's defaults, the feature scale and noise it was made for, and a notice when the fit lost

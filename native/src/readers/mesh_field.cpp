@@ -1,12 +1,16 @@
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/MeshToVolume.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <set>
+#include <string>
 
 #include "distance_smoothing.hpp"
 #include "fitted_field.hpp"
@@ -15,6 +19,7 @@
 #include "ridges/error.hpp"
 #include "ridges/fit/mesh_measures.hpp"
 #include "ridges/fit/surface_samples.hpp"
+#include "ridges/fit/winding_number.hpp"
 #include "ridges/readers/source_defaults.hpp"
 #include "vdb_field.hpp"
 #include "vdb_files.hpp"
@@ -30,6 +35,7 @@ struct CheckedMesh {
   std::vector<openvdb::Vec3I> triangles;  // degenerate and repeated ones dropped
   double area = 0, longest = 0, median_edge = 0;
   bool closed_manifold = true;
+  std::size_t boundary_edges = 0;  // in one triangle only
   std::size_t degenerate = 0, duplicates = 0;
 };
 
@@ -93,7 +99,10 @@ CheckedMesh check_mesh(const TriangleMesh& mesh, const RunControl& control) {
     }
   }
   if (out.triangles.empty()) throw Error("the mesh has only degenerate triangles");
-  for (const auto& [e, count] : edges) out.closed_manifold &= count == 2;
+  for (const auto& [e, count] : edges) {
+    out.closed_manifold &= count == 2;
+    out.boundary_edges += count == 1;
+  }
   out.longest = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
   if (!(out.longest > 0)) throw Error("the mesh is flat in every direction");
   std::vector<double> lengths;
@@ -168,9 +177,57 @@ MeshScales finest_scales(double size, const MeshMeasures& m) {
 
 namespace {
 
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", v);
+  return text;
+}
+
+// The triangles wound so that the enclosed volume is positive (a mesh wound inward, or an open
+// one mostly so, would otherwise have winding number -1 inside).
+std::vector<std::array<std::int32_t, 3>> outward(
+    const std::vector<Vec3>& v, std::vector<std::array<std::int32_t, 3>> triangles) {
+  double volume = 0;
+  for (const auto& t : triangles) volume += dot(v[t[0]], cross(v[t[1]], v[t[2]]));
+  if (volume < 0)
+    for (auto& t : triangles) std::swap(t[1], t[2]);
+  return triangles;
+}
+
+// A consistently wound mesh has winding number 0 or 1 on either side of every triangle (other
+// values only near its holes); where neighbours disagree, parts cancel and values near 1/2 or
+// below 0 appear. The share of the area with a side farther than 1/4 from 0 and 1.
+inline constexpr double kMaxMisoriented = 0.1;
+double misoriented_share(const WindingNumber& w, const std::vector<Vec3>& v,
+                         const std::vector<std::array<std::int32_t, 3>>& triangles,
+                         double median_edge, const RunControl& control) {
+  // Every stride-th triangle: about 4096 of them estimate the share to about 1 %.
+  const std::size_t stride = std::max<std::size_t>(1, triangles.size() / 4096);
+  const std::size_t count = (triangles.size() + stride - 1) / stride;
+  std::vector<double> area(count), bad(count);
+  tbb::parallel_for(std::size_t(0), count, [&](std::size_t i) {
+    if (i % 1024 == 0) control.check();
+    const std::size_t f = i * stride;
+    const auto& t = triangles[f];
+    const Vec3 n = cross(v[t[1]] - v[t[0]], v[t[2]] - v[t[0]]);
+    area[i] = 0.5 * norm(n);
+    const Vec3 c = (1.0 / 3) * (v[t[0]] + v[t[1]] + v[t[2]]);
+    const Vec3 step = (0.25 * median_edge / std::max(norm(n), 1e-300)) * n;
+    const auto off = [](double x) { return std::min(std::abs(x), std::abs(x - 1)) > 0.25; };
+    bad[i] = off(w.at(c - step)) || off(w.at(c + step)) ? area[i] : 0.0;
+  });
+  double total = 0, wrong = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    total += area[i];
+    wrong += bad[i];
+  }
+  return total > 0 ? wrong / total : 0.0;
+}
+
 FittedField fit_mesh(const CheckedMesh& m, const std::vector<Vec3>& vertices,
                      const std::vector<std::array<std::int32_t, 3>>& triangles,
-                     const MeshScales& scales, const SourceSpec& spec, const RunControl& control) {
+                     const MeshScales& scales, const SourceSpec& spec, const RunControl& control,
+                     const WindingNumber* winding) {
   const float half_width = static_cast<float>(spec.degree + 3);
   check_memory(narrow_band_bytes(m.area, scales.voxel, 2 * half_width),
                "mesh: at this feature scale the distance field", "use a larger --scale");
@@ -180,8 +237,12 @@ FittedField fit_mesh(const CheckedMesh& m, const std::vector<Vec3>& vertices,
     VdbInterrupter stop(part, "mesh to distance field");
     const openvdb::math::Transform::Ptr xform =
         openvdb::math::Transform::createLinearTransform(scales.voxel);
-    level_set = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(stop, *xform, m.points,
-                                                                   m.triangles, half_width);
+    // Open meshes: the unsigned distance, signed by the winding number in fit_level_set.
+    level_set = winding ? openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(
+                              stop, *xform, m.points, m.triangles, std::vector<openvdb::Vec4I>(),
+                              half_width)
+                        : openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(
+                              stop, *xform, m.points, m.triangles, half_width);
   }
   control.check();
   MeshSamplingOptions sampling;
@@ -189,7 +250,7 @@ FittedField fit_mesh(const CheckedMesh& m, const std::vector<Vec3>& vertices,
   // gave the camel 2.4x the ridges).
   sampling.spacing = scales.voxel;
   return fit_level_set(*level_set, sample_mesh(vertices, triangles, sampling), scales.feature,
-                       spec.degree, control.part(0.3, 1));
+                       spec.degree, control.part(0.3, 1), winding);
 }
 
 }  // namespace
@@ -260,8 +321,6 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
   initialize_openvdb();
   const MemoryBudget budget(spec.max_memory);
   const CheckedMesh m = check_mesh(mesh, control);
-  if (!m.closed_manifold)
-    return level_set_source(level_set_of(m, spec, control), spec, SourceKind::Mesh);
 
   std::vector<Vec3> vertices(m.points.size());
   for (std::size_t v = 0; v < vertices.size(); ++v)
@@ -269,6 +328,27 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
   std::vector<std::array<std::int32_t, 3>> triangles(m.triangles.size());
   for (std::size_t f = 0; f < triangles.size(); ++f)
     for (int k = 0; k < 3; ++k) triangles[f][k] = static_cast<std::int32_t>(m.triangles[f][k]);
+
+  // Open or non-manifold meshes get their inside from the generalised winding number; only one
+  // whose triangles disagree about which side is out falls back to a shell around it.
+  std::optional<WindingNumber> winding;
+  std::string open_notice;
+  if (!m.closed_manifold) {
+    triangles = outward(vertices, std::move(triangles));  // the samples' normals follow them
+    winding.emplace(vertices, triangles);
+    const double mixed = misoriented_share(*winding, vertices, triangles, m.median_edge, control);
+    if (mixed > kMaxMisoriented) {
+      MeshGrid shell = level_set_of(m, spec, control);
+      shell.notices.push_back(number(100 * mixed) +
+                              " % of the open mesh's area has triangles wound against their "
+                              "neighbours: it has no inside (recalculate its normals)");
+      return level_set_source(std::move(shell), spec, SourceKind::Mesh);
+    }
+    open_notice = "the mesh is open (" + std::to_string(m.boundary_edges) +
+                  " boundary edges) or not manifold: its holes are closed where its winding "
+                  "number is 1/2; ridges near them follow those caps";
+  }
+  const WindingNumber* inside = winding ? &*winding : nullptr;
   const MeshMeasures measures = measure_mesh(vertices, triangles);
   const double size = model_size(vertices);
   const double noise = mesh_noise(measures, size);
@@ -277,7 +357,7 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
   // noise-driven scale loses parts (thin legs, fingers) or detail (the fit strays from the mesh
   // by more than its noise), the scale is halved, down to a few edges.
   MeshScales scales = mesh_scales(spec, size, m.longest, measures);
-  FittedField fit = fit_mesh(m, vertices, triangles, scales, spec, control.part(0, 0.5));
+  FittedField fit = fit_mesh(m, vertices, triangles, scales, spec, control.part(0, 0.5), inside);
   const MeshScales finest = finest_scales(size, measures);
   for (double part = 0.5; spec.scale <= 0 && spec.resolution <= 0 &&
                           finest.feature < scales.feature &&
@@ -287,12 +367,13 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
     scales.feature = std::max(0.5 * scales.feature, finest.feature);
     scales.voxel = knot_spacing(scales.feature, size);
     const double next = part + 0.5 * (1 - part);
-    fit = fit_mesh(m, vertices, triangles, scales, spec, control.part(part, next));
+    fit = fit_mesh(m, vertices, triangles, scales, spec, control.part(part, next), inside);
     part = next;
   }
 
   LoadedSource out = fitted_source(fit, spec, SourceKind::Mesh, scales.feature, noise,
                                    "the mesh lies", "a smaller --scale keeps them");
+  if (!open_notice.empty()) out.notices.push_back(open_notice);
   add_repair_notices(m, out);
   return out;
 }

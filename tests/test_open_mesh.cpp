@@ -1,0 +1,127 @@
+// Open meshes: the generalised winding number against its exact sum and its closed-form values
+// (1 inside, 0 outside), and the mesh path on a meshed ellipsoid with a hole against the
+// ellipsoid's closed-form ridges.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+
+#include "ridges/extract/extract_ridges.hpp"
+#include "ridges/fit/winding_number.hpp"
+#include "ridges/readers/mesh_files.hpp"
+#include "ridges/readers/mesh_source.hpp"
+#include "ridges/run/extraction_run.hpp"
+#include "support/ellipsoid_ridges.hpp"
+#include "support/meshed_surfaces.hpp"
+
+namespace ridges {
+namespace {
+
+std::vector<std::array<std::int32_t, 3>> triangles_of(const TriangleMesh& m) {
+  std::vector<std::array<std::int32_t, 3>> t(m.faces.size() / 3);
+  for (std::size_t i = 0; i < t.size(); ++i)
+    t[i] = {m.faces[3 * i], m.faces[3 * i + 1], m.faces[3 * i + 2]};
+  return t;
+}
+
+// The ellipsoid without the triangles whose centroid lies within `radius` of `centre`.
+TriangleMesh with_hole(const TriangleMesh& m, Vec3 centre, double radius) {
+  TriangleMesh out;
+  out.xyz = m.xyz;
+  const std::vector<Vec3> v = vertices_of(m);
+  for (const auto& t : triangles_of(m)) {
+    const Vec3 c = (1.0 / 3) * (v[t[0]] + v[t[1]] + v[t[2]]);
+    if (norm(c - centre) < radius) continue;
+    out.faces.insert(out.faces.end(), t.begin(), t.end());
+  }
+  return out;
+}
+
+double ellipsoid_level(Vec3 p) {
+  return p.x * p.x / 9 + p.y * p.y / 4 + p.z * p.z;
+}
+
+TEST(WindingNumber, ClosedMeshIsOneInsideAndZeroOutside) {
+  const TriangleMesh mesh = test::meshed_ellipsoid(3, 2, 1, 50);
+  const WindingNumber w(vertices_of(mesh), triangles_of(mesh));
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int inside = 0, outside = 0;
+  for (int i = 0; i < 400; ++i) {
+    const Vec3 p{3.5 * u(rng), 2.5 * u(rng), 1.5 * u(rng)};
+    const double level = ellipsoid_level(p);
+    if (std::abs(level - 1) < 0.1) continue;  // the mesh is not on the ellipsoid exactly
+    const double exact = w.exact(p);
+    EXPECT_NEAR(exact, level < 1 ? 1.0 : 0.0, 1e-9) << p.x << " " << p.y << " " << p.z;
+    EXPECT_NEAR(w.at(p), exact, 1.5e-2) << p.x << " " << p.y << " " << p.z;
+    ++(level < 1 ? inside : outside);
+  }
+  EXPECT_GT(inside, 50);
+  EXPECT_GT(outside, 50);
+}
+
+TEST(WindingNumber, JumpsByOneAcrossAnOpenMeshAndIsHalfInItsHole) {
+  // The ellipsoid's end beyond x = 2.7 cut off (by whole triangles: the rim is jagged).
+  TriangleMesh mesh = test::meshed_ellipsoid(3, 2, 1, 50);
+  const std::vector<Vec3> v = vertices_of(mesh);
+  TriangleMesh open;
+  open.xyz = mesh.xyz;
+  for (const auto& t : triangles_of(mesh))
+    if (v[t[0]].x + v[t[1]].x + v[t[2]].x < 3 * 2.7)
+      open.faces.insert(open.faces.end(), t.begin(), t.end());
+  const WindingNumber w(vertices_of(open), triangles_of(open));
+  // Across the surface far from the hole: 1 just inside, 0 just outside.
+  for (const Vec3 p : {Vec3{0, 0, 1}, Vec3{0, 2, 0}, Vec3{-3, 0, 0}}) {
+    EXPECT_NEAR(w.at(0.95 * p), 1.0, 0.02);
+    EXPECT_NEAR(w.at(1.05 * p), 0.0, 0.02);
+  }
+  // On the disc that closes the hole the closed mesh's number is 1/2 and the disc's own is 0
+  // (edge-on), so the open mesh's is 1/2 there: the cap its 1/2 level draws.
+  EXPECT_NEAR(w.at({2.7, 0, 0}), 0.5, 0.05);
+  EXPECT_NEAR(w.at({2.7, 0.1, 0.05}), 0.5, 0.05);
+  // Through the hole it falls smoothly from inside to outside (about 1/(the hole's radius)).
+  EXPECT_GT(w.at({2.6, 0, 0}), w.at({2.7, 0, 0}) + 0.04);
+  EXPECT_LT(w.at({2.8, 0, 0}), w.at({2.7, 0, 0}) - 0.04);
+}
+
+TEST(MeshFit, OpenMeshedEllipsoidGetsAnInsideAndItsRidges) {
+  const test::EllipsoidRidges truth(3, 2, 1);
+  // A hole off the three principal planes (0.86 from each), 3 % of the diagonal across.
+  const Vec3 centre = (1 / std::sqrt(ellipsoid_level({1, 1, 1}))) * Vec3{1, 1, 1};
+  const TriangleMesh mesh = with_hole(test::meshed_ellipsoid(3, 2, 1, 100), centre, 0.12);
+  const LoadedSource src = mesh_to_surface(mesh, SourceSpec{});
+  const bool said_open = std::any_of(src.notices.begin(), src.notices.end(), [](const auto& n) {
+    return n.find("winding number") != std::string::npos;
+  });
+  EXPECT_TRUE(said_open) << "the open mesh should be closed by its winding number";
+  ExtractionOptions o;  // the defaults the CLI uses (min_confidence 0.5)
+  const ExtractionResult r = extract_ridges(src.surface, options_for_source(o, src));
+  const test::EllipsoidMatch m = truth.match(r);
+  std::printf(
+      "open meshed ellipsoid: %zu ridges, on the truth max %.3f min %.3f, covered max %.3f "
+      "min %.3f, umbilics %zu near %zu spurious\n",
+      m.ridges, m.length_on[0], m.length_on[1], m.covered[0], m.covered[1], m.umbilics_near,
+      m.umbilics_spurious);
+  EXPECT_LE(m.ridges, 10u);  // measured 6: max 1.0 / 1.0, min 0.93 on the truth, 0.96 covered
+  EXPECT_GE(m.length_on[0], 0.95) << "max ridges";
+  EXPECT_GE(m.covered[0], 0.95) << "max ridges";
+  EXPECT_GE(m.length_on[1], 0.9) << "min ridges";
+  EXPECT_EQ(m.umbilics_near, 4u);
+  EXPECT_EQ(m.umbilics_spurious, 0u);
+}
+
+TEST(MeshFit, OpenMeshWoundBothWaysFallsBackToAShellAndSaysWhy) {
+  TriangleMesh mesh = with_hole(test::meshed_ellipsoid(3, 2, 1, 40), {3, 0, 0}, 0.5);
+  const std::vector<Vec3> v = vertices_of(mesh);
+  for (std::size_t f = 0; f < mesh.faces.size(); f += 3)
+    if (v[mesh.faces[f]].y > 0) std::swap(mesh.faces[f + 1], mesh.faces[f + 2]);
+  const LoadedSource src = mesh_to_surface(mesh, SourceSpec{});
+  const bool said = std::any_of(src.notices.begin(), src.notices.end(), [](const auto& n) {
+    return n.find("wound against") != std::string::npos;
+  });
+  EXPECT_TRUE(said);
+}
+
+}  // namespace
+}  // namespace ridges
