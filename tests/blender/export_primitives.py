@@ -1,7 +1,8 @@
 """Writes Blender's primitives as OBJ meshes, as a user would export them:
 blender -b --factory-startup --python-exit-code 1 --python export_primitives.py -- OUT_DIR
 uv_sphere.obj (the default UV sphere), ico_sphere.obj (subdivisions 3), cube.obj (the default
-cube), cube_subsurf.obj (Subdivision Surface level 3 applied), all triangulated, object units."""
+cube), cube_subsurf.obj (Subdivision Surface level 3 applied), suzanne.obj (open: 3 parts, holes at the
+eyes), all triangulated, object units."""
 import os
 import sys
 
@@ -38,6 +39,8 @@ def main():
     mod = bpy.context.active_object.modifiers.new("subsurf", "SUBSURF")
     mod.levels = mod.render_levels = 3
     export("cube_subsurf", out)
+    bpy.ops.mesh.primitive_monkey_add()
+    export("suzanne", out)
 
 
 main()

@@ -1,6 +1,6 @@
 """Blender's primitives, exported to OBJ by Blender itself, through `ridges extract` at its
 defaults: spheres have no ridges and say so; the default cube has crests along its 12 edges
-and nowhere else.
+and nowhere else; Suzanne, an open mesh, is closed by its winding number.
     python3 test_primitives.py BLENDER RIDGES_CLI"""
 import json
 import os
@@ -57,7 +57,7 @@ def main():
                         os.path.join(HERE, "export_primitives.py"), "--", tmp],
                        check=True, capture_output=True, timeout=300)
         failures = []
-        for name in ("uv_sphere", "ico_sphere", "cube"):
+        for name in ("uv_sphere", "ico_sphere", "cube", "suzanne"):
             out = os.path.join(tmp, name + ".json")
             run = subprocess.run([cli, "extract", os.path.join(tmp, name + ".obj"), "-o", out],
                                  capture_output=True, text=True, timeout=300)
@@ -72,6 +72,16 @@ def main():
                                     "umbilics (a sphere has none)")
                 if not any("sphere" in n for n in result["stats"]["notes"]):
                     failures.append(f"{name}: no note says it is a sphere: {result['stats']['notes']}")
+            elif name == "suzanne":
+                # Open: the winding number gives it an inside (a notice says so); the unsigned
+                # distance shell it had before had ridges on both sides (3,028 of them).
+                notes = result["stats"]["notes"] + [n for n in run.stderr.splitlines()]
+                if not any("winding number" in n for n in notes):
+                    failures.append(f"suzanne: no note of its winding number: {notes}")
+                if any("shell" in n for n in notes):
+                    failures.append(f"suzanne: fell back to a shell: {notes}")
+                if not 10 <= len(ridges) <= 1000:
+                    failures.append(f"suzanne: {len(ridges)} ridges")
             else:
                 coverage, stray, crest = edge_crests(ridges)
                 if min(coverage) < 0.9 or stray > 0.02 * crest:
