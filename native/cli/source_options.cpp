@@ -31,10 +31,10 @@ void SourceOptions::add_to(CLI::App& command) {
                      "them (default: the distance field of spheres)");
   command.add_option("--resolution", resolution,
                      "Advanced: knots along a mesh's longest side (default: three per feature "
-                     "scale; 128 voxels for point clouds and open meshes)");
+                     "scale; 128 voxels for point clouds and for open meshes wound both ways)");
   command.add_option("--smoothing", smoothing,
-                     "Open meshes and point clouds: Gaussian passes (one voxel) on the distance "
-                     "field (default 1 for meshes, 2 for point clouds; 0: none)");
+                     "Point clouds and open meshes wound both ways: Gaussian passes (one voxel) "
+                     "on the distance field (default 1 for meshes, 2 for point clouds; 0: none)");
   command.add_option("--max-memory", max_memory,
                      "Memory budget in GB: a source whose fields need more is refused before the "
                      "work, with what to lower (default: 80 % of this machine's memory)");

@@ -97,7 +97,7 @@ typedef struct ridges_params {
   double flat_curvature; /* < 0: the source's suggestion (0.5 for meshes, 0 otherwise) */
   int threads;           /* 0: all cores */
   int surface_mesh;      /* non-zero: also mesh the isosurface */
-  int smoothing;         /* open meshes, points: Gaussian passes on the distance (-1: automatic) */
+  int smoothing;         /* points, shells: Gaussian passes on the distance (-1: automatic) */
   double scale;          /* feature scale in model units (closed meshes; 0: from the mesh) */
   double min_confidence; /* drop ridges and umbilics below this confidence, 0..1 (0: keep all) */
 } ridges_params;

@@ -139,15 +139,11 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
   return out;
 }
 
-namespace {
-
-std::string number(double v) {
+std::string notice_number(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3g", v);
   return text;
 }
-
-}  // namespace
 
 LoadedSource fitted_source(const FittedField& fit, const SourceSpec& spec, SourceKind kind,
                            double feature_scale, double noise, const std::string& lost,
@@ -161,10 +157,11 @@ LoadedSource fitted_source(const FittedField& fit, const SourceSpec& spec, Sourc
   out.feature_scale = feature_scale;
   out.noise = noise;
   if (fit.report.lost_share > kLostShare)
-    out.notices.push_back(number(100 * fit.report.lost_share) + " % of " + lost + " more than " +
-                          number(SplineFitOptions{}.lost_fraction * feature_scale) +
+    out.notices.push_back(notice_number(100 * fit.report.lost_share) + " % of " + lost +
+                          " more than " +
+                          notice_number(SplineFitOptions{}.lost_fraction * feature_scale) +
                           " from the field: parts thinner than about the feature scale " +
-                          number(feature_scale) + " are lost (" + remedy + ")");
+                          notice_number(feature_scale) + " are lost (" + remedy + ")");
   return out;
 }
 

@@ -31,6 +31,9 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
                           double feature_scale, int degree, const RunControl& control,
                           const WindingNumber* winding = nullptr);
 
+// Three significant digits, as notices print their figures.
+std::string notice_number(double v);
+
 // A fitted field as a source of `kind` (Mesh or Points): iso and interior from the spec or the
 // kind's defaults, the feature scale and noise it was made for, and a notice when the fit lost
 // parts. `lost` says what lies far from the field ("the mesh lies"), `remedy` what to do.

@@ -177,12 +177,6 @@ MeshScales finest_scales(double size, const MeshMeasures& m) {
 
 namespace {
 
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", v);
-  return text;
-}
-
 // The triangles wound so that the enclosed volume is positive (a mesh wound inward, or an open
 // one mostly so, would otherwise have winding number -1 inside).
 std::vector<std::array<std::int32_t, 3>> outward(
@@ -339,7 +333,7 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
     const double mixed = misoriented_share(*winding, vertices, triangles, m.median_edge, control);
     if (mixed > kMaxMisoriented) {
       MeshGrid shell = level_set_of(m, spec, control);
-      shell.notices.push_back(number(100 * mixed) +
+      shell.notices.push_back(notice_number(100 * mixed) +
                               " % of the open mesh's area has triangles wound against their "
                               "neighbours: it has no inside (recalculate its normals)");
       return level_set_source(std::move(shell), spec, SourceKind::Mesh);
@@ -353,7 +347,8 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
   const double size = model_size(vertices);
   const double noise = mesh_noise(measures, size);
 
-  // Closed: the exact distance's narrow band, refitted to the mesh (fitted_field.hpp). Where the
+  // The exact distance's narrow band (signed by the winding number if open), refitted to the mesh
+  // (fitted_field.hpp). Where the
   // noise-driven scale loses parts (thin legs, fingers) or detail (the fit strays from the mesh
   // by more than its noise), the scale is halved, down to a few edges.
   MeshScales scales = mesh_scales(spec, size, m.longest, measures);

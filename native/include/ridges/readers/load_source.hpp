@@ -33,7 +33,7 @@ struct SourceSpec {
   // edges of a mesh; a volume as given). Closed meshes and NRRD / NIfTI / raw volumes so far.
   double scale = 0;
   int resolution = 0;  // meshes and point clouds: voxels along the longest side (0: automatic;
-                       // 128 for point clouds and open meshes)
+                       // 128 for point clouds and open meshes wound both ways)
   int smoothing = -1;  // meshes and point clouds: Gaussian passes on the distance field
                        // (-1: the kind's default, source_defaults.hpp; 0: none)
   int degree = 5;      // B-spline degree of grid sources

@@ -10,9 +10,10 @@
 
 namespace ridges {
 
-// Closed manifold meshes give a signed level set (interior below, iso 0). Open or non-manifold
-// meshes give an unsigned distance with the isovalue offset by (1 + passes) voxels, and a
-// notice. Throws for an empty mesh, NaN vertices, bad indices, or a resolution whose memory
+// A field fitted to the mesh (interior below, iso 0); open or non-manifold meshes are closed by
+// their generalised winding number first (fit/winding_number.hpp), with a notice. Only an open
+// mesh whose triangles are wound against each other gives an unsigned distance with the
+// isovalue offset by (1 + passes) voxels, and a notice. Throws for an empty mesh, NaN vertices, bad indices, or a resolution whose memory
 // estimate exceeds the machine's; ridges::Cancelled through `control`.
 LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
                              const RunControl& control = {});

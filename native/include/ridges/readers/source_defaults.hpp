@@ -1,8 +1,9 @@
 // What each kind of source assumes when the user does not say, in one place (DESIGN.md section 1):
 // the interior side, the smoothing of distance fields and the flatness threshold. The isovalue's
 // default is a rule per kind, applied by its reader: 0 for polynomials, B-spline models and level
-// sets; half the largest value for fog VDBs; mid-range for dense volumes; for open meshes, an
-// offset shell (mesh_source.hpp).
+// sets and meshes (open ones too: the winding number closes them); half the largest value for fog
+// VDBs; mid-range for dense volumes; for open meshes wound both ways, an offset shell
+// (mesh_source.hpp).
 #pragma once
 
 #include "ridges/surface/surface.hpp"
