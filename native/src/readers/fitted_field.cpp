@@ -1,6 +1,5 @@
 #include "fitted_field.hpp"
 
-#include <openvdb/tools/Interpolation.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -71,6 +70,29 @@ void sign_by_winding(const WindingNumber& winding, FitGrid& grid, const RunContr
   });
 }
 
+// The start values (the coefficients as they are before the fit) interpolated trilinearly
+// between their nodes: the distance field the samples' normals are checked against.
+double start_value(const FitGrid& grid, Vec3 p) {
+  int node[3];
+  double t[3];
+  for (int a = 0; a < 3; ++a) {
+    const double u = (p[a] - grid.origin[a]) / grid.spacing;
+    node[a] = std::clamp(static_cast<int>(std::floor(u)), 0, grid.size[a] - 2);
+    t[a] = std::clamp(u - node[a], 0.0, 1.0);
+  }
+  double sum = 0;
+  for (int c = 0; c < 8; ++c) {
+    const int dx = c & 1, dy = (c >> 1) & 1, dz = c >> 2;
+    const std::size_t at =
+        (node[0] + dx) +
+        static_cast<std::size_t>(grid.size[0]) *
+            ((node[1] + dy) + static_cast<std::size_t>(grid.size[1]) * (node[2] + dz));
+    sum +=
+        (dx ? t[0] : 1 - t[0]) * (dy ? t[1] : 1 - t[1]) * (dz ? t[2] : 1 - t[2]) * grid.values[at];
+  }
+  return sum;
+}
+
 }  // namespace
 
 FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSample> samples,
@@ -91,8 +113,8 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
   const double count = static_cast<double>(dim.x()) * dim.y() * dim.z();
   // Per coefficient: value, free flag and the solver's two whole-grid images (25 bytes), and its
   // six vectors on the free ones (about a third of the box here); per sample: a copy and its
-  // basis values (spline_fit.cpp).
-  check_memory(count * 41.0 + samples.size() * 1200.0, "mesh: fitting the field",
+  // basis values, twice while they are sorted (spline_fit.cpp).
+  check_memory(count * 41.0 + samples.size() * 2300.0, "mesh: fitting the field",
                "use a larger --scale or a lower --resolution");
   grid.values.resize(static_cast<std::size_t>(count));
   grid.free.resize(grid.values.size());
@@ -112,19 +134,13 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
   control.check();
   if (winding) sign_by_winding(*winding, grid, control);
 
-  // Normals up the distance gradient: the winding of a closed mesh may be inverted or mixed.
-  // With `winding`, the mesh passed its orientation check and was wound outward: its normals hold.
-  if (!winding)
-    tbb::parallel_for(std::size_t(0), samples.size(), [&](std::size_t i) {
-      openvdb::FloatGrid::ConstAccessor acc = level_set.getConstAccessor();
-      openvdb::tools::GridSampler<openvdb::FloatGrid::ConstAccessor, openvdb::tools::BoxSampler>
-          sampler(acc, level_set.transform());
-      FitSample& s = samples[i];
-      const Vec3 a = s.position + 0.5 * h * s.normal, b = s.position - 0.5 * h * s.normal;
-      const double up = sampler.wsSample(openvdb::Vec3d(a.x, a.y, a.z)) -
-                        sampler.wsSample(openvdb::Vec3d(b.x, b.y, b.z));
-      if (up < 0) s.normal = -s.normal;
-    });
+  // Normals up the start values' gradient (signed distances, signed by the winding number for
+  // open meshes): a mesh's triangles may be wound inward or mixed.
+  tbb::parallel_for(std::size_t(0), samples.size(), [&](std::size_t i) {
+    FitSample& s = samples[i];
+    const Vec3 a = s.position + 0.5 * h * s.normal, b = s.position - 0.5 * h * s.normal;
+    if (start_value(grid, a) < start_value(grid, b)) s.normal = -s.normal;
+  });
 
   SplineFitOptions options;
   options.feature_scale = feature_scale;

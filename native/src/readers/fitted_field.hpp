@@ -25,8 +25,7 @@ struct FittedField {
 // narrow band covers every sample by more than the degree. The samples' normals are turned to
 // point up the level set's gradient. With `winding` (open meshes), `level_set` is an unsigned
 // distance and the generalised winding number gives its sign, everywhere in the fit's box (also
-// where it closes the holes), and the samples' normals must already point out (the mesh wound
-// outward and checked). ridges::Cancelled through `control`.
+// where it closes the holes), and so also for the normals. ridges::Cancelled through `control`.
 FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSample> samples,
                           double feature_scale, int degree, const RunControl& control,
                           const WindingNumber* winding = nullptr);

@@ -328,7 +328,7 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
   std::optional<WindingNumber> winding;
   std::string open_notice;
   if (!m.closed_manifold) {
-    triangles = outward(vertices, std::move(triangles));  // the samples' normals follow them
+    triangles = outward(vertices, std::move(triangles));  // inside: winding number +1, not -1
     winding.emplace(vertices, triangles);
     const double mixed = misoriented_share(*winding, vertices, triangles, m.median_edge, control);
     if (mixed > kMaxMisoriented) {
