@@ -123,6 +123,7 @@ class FitProblem {
     scatter([&](std::size_t i) {
       const SampleBasis& s = basis_[i];
       const double w = samples_[i].weight;
+      double* block = out_.data() + rows_.offset(s.first);
       for (int k = 0; k < n_; ++k)
         for (int j = 0; j < n_; ++j)
           for (int q = 0; q < n_; ++q) {
@@ -138,7 +139,7 @@ class FitProblem {
                   const double v = s.b[0][a][q] * s.b[1][b][j] * s.b[2][c][k];
                   sum += weight * v * v;
                 }
-            out_[index(s.first, q, j, k)] += w * sum;
+            block[q + j * rows_.y_stride + k * rows_.z_stride] += w * sum;
           }
     });
     std::vector<double> d(free_.size());
@@ -172,13 +173,6 @@ class FitProblem {
   const std::vector<std::size_t>& free_indices() const { return free_; }
 
  private:
-  std::size_t index(const Index3& first, int i, int j, int k) const {
-    return static_cast<std::size_t>(first[0] + i) +
-           static_cast<std::size_t>(grid_.size[0]) *
-               (static_cast<std::size_t>(first[1] + j) +
-                static_cast<std::size_t>(grid_.size[1]) * static_cast<std::size_t>(first[2] + k));
-  }
-
   int column_of(const SampleBasis& b) const {
     return b.first[2] / n_ * columns_y_ + b.first[1] / n_;
   }

@@ -22,6 +22,31 @@ double side(double winding) {
   return std::clamp(4 * (0.5 - winding), -1.0, 1.0);
 }
 
+// Node (i, j, k) of a grid of `size` nodes stored x fastest.
+std::size_t node_index(const Index3& size, int i, int j, int k) {
+  return static_cast<std::size_t>(i) +
+         static_cast<std::size_t>(size[0]) *
+             (static_cast<std::size_t>(j) +
+              static_cast<std::size_t>(size[1]) * static_cast<std::size_t>(k));
+}
+
+// The node values interpolated trilinearly at `u` (in node units; clamped to the nodes).
+double trilinear(const std::vector<double>& values, const Index3& size, Vec3 u) {
+  int node[3];
+  double t[3];
+  for (int a = 0; a < 3; ++a) {
+    node[a] = std::clamp(static_cast<int>(std::floor(u[a])), 0, size[a] - 2);
+    t[a] = std::clamp(u[a] - node[a], 0.0, 1.0);
+  }
+  double sum = 0;
+  for (int c = 0; c < 8; ++c) {
+    const int dx = c & 1, dy = (c >> 1) & 1, dz = c >> 2;
+    sum += (dx ? t[0] : 1 - t[0]) * (dy ? t[1] : 1 - t[1]) * (dz ? t[2] : 1 - t[2]) *
+           values[node_index(size, node[0] + dx, node[1] + dy, node[2] + dz)];
+  }
+  return sum;
+}
+
 // Signs the unsigned distances of `grid` by the winding number: exactly on the narrow band (the
 // free coefficients, where it jumps across the mesh), interpolated from every kStride-th
 // coefficient elsewhere. That is safe: a coefficient off the band lies farther from the mesh
@@ -35,36 +60,22 @@ void sign_by_winding(const WindingNumber& winding, FitGrid& grid, const RunContr
     return grid.origin + grid.spacing * Vec3{i, j, k};
   };
   std::vector<double> w(static_cast<std::size_t>(coarse[0]) * coarse[1] * coarse[2]);
-  const auto cw = [&](int i, int j, int k) -> double& {
-    return w[i +
-             static_cast<std::size_t>(coarse[0]) * (j + static_cast<std::size_t>(coarse[1]) * k)];
-  };
   tbb::parallel_for(0, coarse[2], [&](int k) {
     control.check();
     for (int j = 0; j < coarse[1]; ++j)
       for (int i = 0; i < coarse[0]; ++i)
-        cw(i, j, k) = winding.at(position(kStride * i, kStride * j, kStride * k));
+        w[node_index(coarse, i, j, k)] =
+            winding.at(position(kStride * i, kStride * j, kStride * k));
   });
   tbb::parallel_for(0, grid.size[2], [&](int k) {
     control.check();
     for (int j = 0; j < grid.size[1]; ++j)
       for (int i = 0; i < grid.size[0]; ++i) {
-        const std::size_t at = i + static_cast<std::size_t>(grid.size[0]) *
-                                       (j + static_cast<std::size_t>(grid.size[1]) * k);
-        double number;
-        if (grid.free[at]) {
-          number = winding.at(position(i, j, k));
-        } else {
-          const int ci = i / kStride, cj = j / kStride, ck = k / kStride;
-          const double fx = (i % kStride) / double(kStride), fy = (j % kStride) / double(kStride),
-                       fz = (k % kStride) / double(kStride);
-          number = 0;
-          for (int c = 0; c < 8; ++c) {
-            const int dx = c & 1, dy = (c >> 1) & 1, dz = c >> 2;
-            number += (dx ? fx : 1 - fx) * (dy ? fy : 1 - fy) * (dz ? fz : 1 - fz) *
-                      cw(ci + dx, cj + dy, ck + dz);
-          }
-        }
+        const std::size_t at = node_index(grid.size, i, j, k);
+        const double number =
+            grid.free[at]
+                ? winding.at(position(i, j, k))
+                : trilinear(w, coarse, (1.0 / kStride) * Vec3{double(i), double(j), double(k)});
         grid.values[at] = std::abs(grid.values[at]) * side(number);
       }
   });
@@ -73,24 +84,7 @@ void sign_by_winding(const WindingNumber& winding, FitGrid& grid, const RunContr
 // The start values (the coefficients as they are before the fit) interpolated trilinearly
 // between their nodes: the distance field the samples' normals are checked against.
 double start_value(const FitGrid& grid, Vec3 p) {
-  int node[3];
-  double t[3];
-  for (int a = 0; a < 3; ++a) {
-    const double u = (p[a] - grid.origin[a]) / grid.spacing;
-    node[a] = std::clamp(static_cast<int>(std::floor(u)), 0, grid.size[a] - 2);
-    t[a] = std::clamp(u - node[a], 0.0, 1.0);
-  }
-  double sum = 0;
-  for (int c = 0; c < 8; ++c) {
-    const int dx = c & 1, dy = (c >> 1) & 1, dz = c >> 2;
-    const std::size_t at =
-        (node[0] + dx) +
-        static_cast<std::size_t>(grid.size[0]) *
-            ((node[1] + dy) + static_cast<std::size_t>(grid.size[1]) * (node[2] + dz));
-    sum +=
-        (dx ? t[0] : 1 - t[0]) * (dy ? t[1] : 1 - t[1]) * (dz ? t[2] : 1 - t[2]) * grid.values[at];
-  }
-  return sum;
+  return trilinear(grid.values, grid.size, (1 / grid.spacing) * (p - grid.origin));
 }
 
 }  // namespace
@@ -124,8 +118,7 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
     for (int j = 0; j < dim.y(); ++j)
       for (int i = 0; i < dim.x(); ++i) {
         const openvdb::Coord c = offset + openvdb::Coord(i, j, k);
-        const std::size_t at =
-            i + static_cast<std::size_t>(dim.x()) * (j + static_cast<std::size_t>(dim.y()) * k);
+        const std::size_t at = node_index(grid.size, i, j, k);
         float v = 0;
         grid.free[at] = acc.probeValue(c, v) ? 1 : 0;
         grid.values[at] = v;
