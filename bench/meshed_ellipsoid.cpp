@@ -11,6 +11,7 @@
 #include "ridges/extract/extract_ridges.hpp"
 #include "ridges/readers/mesh_source.hpp"
 #include "ridges/run/extraction_run.hpp"
+#include "ridges/run/placement.hpp"
 #include "support/ellipsoid_ridges.hpp"
 #include "support/meshed_surfaces.hpp"
 
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
   ExtractionOptions o;
   if (const char* e = std::getenv("MIN_CONFIDENCE")) o.min_confidence = std::atof(e);
   ExtractionResult r = extract_ridges(src.surface, options_for_source(o, src));
+  to_world(r, nullptr, src.world_from_field, std::nullopt);
   const auto t2 = std::chrono::steady_clock::now();
   const test::EllipsoidRidges truth(3, 2, 1);
   truth.move_back(r, R, t);

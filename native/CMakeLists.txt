@@ -31,7 +31,8 @@ target_link_libraries(ridges_field PUBLIC ridges_base)
 
 ridges_library(ridges_fit src/fit/spline_fit.cpp src/fit/basis_contraction.cpp
   src/fit/surface_samples.cpp
-  src/fit/mesh_measures.cpp src/fit/point_samples.cpp src/fit/winding_number.cpp)
+  src/fit/mesh_measures.cpp src/fit/mesh_frame.cpp src/fit/point_samples.cpp
+  src/fit/winding_number.cpp)
 target_link_libraries(ridges_fit PUBLIC ridges_field TBB::tbb PRIVATE Eigen3::Eigen)
 
 ridges_library(ridges_surface src/surface/monge_jet.cpp src/surface/surface_projection.cpp)

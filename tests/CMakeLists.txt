@@ -14,8 +14,13 @@ add_executable(ridges_tests
   test_fit.cpp
   test_volume_noise.cpp
   test_isosurface_mesh.cpp
-  test_open_mesh.cpp)
+  test_open_mesh.cpp
+  test_mesh_frame.cpp
+  test_rotation_invariance.cpp)
 target_include_directories(ridges_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+if(RIDGES_SANITIZE)
+  target_compile_definitions(ridges_tests PRIVATE RIDGES_SANITIZED=1)
+endif()
 target_link_libraries(ridges_tests PRIVATE ridges_output ridges_run OpenVDB::openvdb GTest::gtest_main ridges_warnings)
 gtest_discover_tests(ridges_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
 

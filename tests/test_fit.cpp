@@ -13,8 +13,10 @@
 #include "ridges/fit/spline_fit.hpp"
 #include "ridges/readers/mesh_source.hpp"
 #include "ridges/run/extraction_run.hpp"
+#include "ridges/run/placement.hpp"
 #include "support/ellipsoid_ridges.hpp"
 #include "support/meshed_surfaces.hpp"
+#include "support/ridge_agreement.hpp"
 
 namespace ridges {
 namespace {
@@ -114,6 +116,7 @@ ExtractionResult extract_mesh(const TriangleMesh& mesh, LoadedSource* out = null
   ExtractionOptions o;
   o.min_confidence = min_confidence;
   ExtractionResult r = extract_ridges(src.surface, options_for_source(o, src));
+  to_world(r, nullptr, src.world_from_field, std::nullopt);  // the mesh's frame (mesh_frame.hpp)
   if (out) *out = src;
   return r;
 }
@@ -146,20 +149,32 @@ TEST(MeshFit, MeshedEllipsoidGivesItsRidgesAndUmbilics) {
   }
 }
 
-// The same rotated: no symmetry plane of the mesh lines up with the knots any more.
-TEST(MeshFit, RotatedMeshedEllipsoidKeepsItsMaxRidgesAndUmbilics) {
-  std::mt19937_64 rng(7);
-  const test::Rotation R = test::random_rotation(rng);
-  const Vec3 t{0.3, -0.2, 0.7};
-  ExtractionResult r = extract_mesh(test::meshed_ellipsoid(3, 2, 1, 100, R, t));
+// The same turned and moved: the field is fitted in the mesh's own frame (fit/mesh_frame.hpp),
+// so the ridges turn with it. (On a grid fixed in the world the rotated mesh gave 8-29 ridges,
+// and 20-43 % of its min ridges on the true ones.)
+TEST(MeshFit, RotatedMeshedEllipsoidGivesTheRidgesOfTheUnrotatedOne) {
   const test::EllipsoidRidges truth(3, 2, 1);
-  truth.move_back(r, R, t);
-  const test::EllipsoidMatch m = truth.match(r);
-  EXPECT_LE(m.ridges, 15u);
-  EXPECT_GE(m.length_on[0], 0.85);
-  EXPECT_GE(m.covered[0], 0.85);
-  EXPECT_EQ(m.umbilics_near, 4u);
-  EXPECT_EQ(m.umbilics_spurious, 0u);
+  const double d = truth.diagonal();
+  std::mt19937_64 rng(7);
+  for (int samples : {100, 50}) {
+    const ExtractionResult plain = extract_mesh(test::meshed_ellipsoid(3, 2, 1, samples));
+    for (int trial = 0; trial < 2; ++trial) {
+      const test::Rotation R = test::random_rotation(rng);
+      const Vec3 t{0.3 + trial, -0.2, 0.7 - 2 * trial};
+      ExtractionResult r = extract_mesh(test::meshed_ellipsoid(3, 2, 1, samples, R, t));
+      truth.move_back(r, R, t);
+      SCOPED_TRACE(std::to_string(samples) + " samples, rotation " + std::to_string(trial));
+      const test::EllipsoidMatch m = truth.match(r, 0.005 * d, 0.01 * d);
+      EXPECT_LE(m.ridges, 10u);
+      EXPECT_GE(m.length_on[0], 0.95) << "max ridges";
+      EXPECT_GE(m.covered[0], 0.95) << "max ridges";
+      EXPECT_GE(m.length_on[1], 0.95) << "min ridges";
+      EXPECT_EQ(m.umbilics_near, 4u);
+      EXPECT_EQ(m.umbilics_spurious, 0u);
+      // Measured 100 %: the same ridges as the unrotated mesh's, to the vertices' rounding.
+      EXPECT_GE(test::agreement(plain, r, 0.005 * d).worst(), 0.99);
+    }
+  }
 }
 
 // The fit adds every sample's share in a fixed order: the same field on one thread or many.

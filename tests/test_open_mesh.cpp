@@ -12,6 +12,7 @@
 #include "ridges/readers/mesh_files.hpp"
 #include "ridges/readers/mesh_source.hpp"
 #include "ridges/run/extraction_run.hpp"
+#include "ridges/run/placement.hpp"
 #include "support/ellipsoid_ridges.hpp"
 #include "support/meshed_surfaces.hpp"
 
@@ -96,7 +97,8 @@ TEST(MeshFit, OpenMeshedEllipsoidGetsAnInsideAndItsRidges) {
   });
   EXPECT_TRUE(said_open) << "the open mesh should be closed by its winding number";
   ExtractionOptions o;  // the defaults the CLI uses (min_confidence 0.5)
-  const ExtractionResult r = extract_ridges(src.surface, options_for_source(o, src));
+  ExtractionResult r = extract_ridges(src.surface, options_for_source(o, src));
+  to_world(r, nullptr, src.world_from_field, std::nullopt);
   const test::EllipsoidMatch m = truth.match(r);
   std::printf(
       "open meshed ellipsoid: %zu ridges, on the truth max %.3f min %.3f, covered max %.3f "

@@ -22,6 +22,7 @@
 #include "ridges/readers/volume_files.hpp"
 #include "ridges/run/extraction_run.hpp"
 #include "ridges/run/placement.hpp"
+#include "support/shared_data.hpp"
 #include "support/temp_dir.hpp"
 
 namespace ridges {
@@ -33,14 +34,8 @@ const double kA = 3, kB = 2, kC = 1;  // the ellipsoid of DESIGN.md section 4
 const double kUx = kA * std::sqrt((kA * kA - kB * kB) / (kA * kA - kC * kC));
 const double kUz = kC * std::sqrt((kB * kB - kC * kC) / (kA * kA - kC * kC));
 
+using test::shared_data;
 using test::TempDir;
-
-fs::path shared_data() {
-  for (const char* p : {"../shared/data", "../../shared/data", "../../../shared/data"})
-    if (fs::exists(fs::path(p) / "README.md")) return fs::path(p);
-  if (const char* env = std::getenv("RIDGES_SHARED_DATA")) return env;
-  return {};
-}
 
 // A narrow-band level set of the ellipsoid, f / |grad f| with f = x^2/a^2 + y^2/b^2 + z^2/c^2 - 1
 // (zero exactly on the ellipsoid), in index space of voxel size h.
@@ -245,6 +240,7 @@ TEST(MeshSource, FacetsLeaveNoRidges) {
   ExtractionOptions o;
   o.min_confidence = 0.5;
   ExtractionResult r = extract_ridges(src.surface, options_for_source(o, src));
+  to_world(r, nullptr, src.world_from_field, std::nullopt);
   EXPECT_LE(r.ridges.size(), 10u);
   expect_ellipsoid_umbilics(r, 0.075);
 }

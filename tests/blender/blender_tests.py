@@ -244,9 +244,16 @@ class AddonTest(unittest.TestCase):
             self.assertEqual(len(mesh.vertices), sum(len(i) for i in expected[kind]), kind)
             self.assertEqual(len(mesh.edges), sum(len(i) - 1 for i in expected[kind]), kind)
         # The ellipsoid's ridge types (DESIGN.md section 4): crest z = 0, elliptic min x = 0,
-        # hyperbolic max and min on y = 0.
-        for kind in ("max-crest", "min-elliptic", "max-hyperbolic", "min-hyperbolic"):
+        # hyperbolic max and min on y = 0. The elliptic min ridge is weak (k2 barely changes
+        # across it: confidence about 0.4 on this mesh), so the default filter hides it.
+        for kind in ("max-crest", "max-hyperbolic", "min-hyperbolic"):
             self.assertGreater(len(evaluated_vertices(typed[kind])), 0, kind)
+        s = bpy.context.scene.ridges
+        try:
+            s.min_confidence = 0.0
+            self.assertGreater(len(evaluated_vertices(typed["min-elliptic"])), 0)
+        finally:
+            s.property_unset("min_confidence")
         # Every ridge point lies on the ellipsoid (within the fitted field's accuracy).
         inverse = obj.matrix_world.inverted()
         worst = 0.0
@@ -275,7 +282,7 @@ class AddonTest(unittest.TestCase):
         native = self.native_result(obj)
         s = bpy.context.scene.ridges
         ridge = np.repeat(np.arange(native.ridge_count), np.diff(native.offsets))
-        for kind in ("max-crest", "min-elliptic"):
+        for kind in ("max-crest", "min-hyperbolic"):
             ev = evaluated_attributes(typed[kind], ("k1", "k2", "class", "curvature", "ridge_id",
                                                     "confidence", "ridge_confidence",
                                                     "strength", "length", "sharpness"))

@@ -17,6 +17,7 @@
 #include "memory_guard.hpp"
 #include "mesh_grids.hpp"
 #include "ridges/error.hpp"
+#include "ridges/fit/mesh_frame.hpp"
 #include "ridges/fit/mesh_measures.hpp"
 #include "ridges/fit/surface_samples.hpp"
 #include "ridges/fit/winding_number.hpp"
@@ -314,7 +315,7 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
                              const RunControl& control) {
   initialize_openvdb();
   const MemoryBudget budget(spec.max_memory);
-  const CheckedMesh m = check_mesh(mesh, control);
+  CheckedMesh m = check_mesh(mesh, control);
 
   std::vector<Vec3> vertices(m.points.size());
   for (std::size_t v = 0; v < vertices.size(); ++v)
@@ -322,6 +323,15 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
   std::vector<std::array<std::int32_t, 3>> triangles(m.triangles.size());
   for (std::size_t f = 0; f < triangles.size(); ++f)
     for (int k = 0; k < 3; ++k) triangles[f][k] = static_cast<std::int32_t>(m.triangles[f][k]);
+  // Everything below happens in the mesh's own frame (fit/mesh_frame.hpp), so that the field
+  // turns and moves with the mesh; results go back to the world through world_from_field.
+  const RigidMotion frame = mesh_frame(vertices, triangles).world_from_frame;
+  for (std::size_t v = 0; v < vertices.size(); ++v) {
+    vertices[v] = frame.apply_inverse(vertices[v]);
+    m.points[v] =
+        openvdb::Vec3s(static_cast<float>(vertices[v].x), static_cast<float>(vertices[v].y),
+                       static_cast<float>(vertices[v].z));
+  }
 
   // Open or non-manifold meshes get their inside from the generalised winding number; only one
   // whose triangles disagree about which side is out falls back to a shell around it.
@@ -336,7 +346,9 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
       shell.notices.push_back(notice_number(100 * mixed) +
                               " % of the open mesh's area has triangles wound against their "
                               "neighbours: it has no inside (recalculate its normals)");
-      return level_set_source(std::move(shell), spec, SourceKind::Mesh);
+      LoadedSource out = level_set_source(std::move(shell), spec, SourceKind::Mesh);
+      out.world_from_field = frame;
+      return out;
     }
     open_notice = "the mesh is open (" + std::to_string(m.boundary_edges) +
                   " boundary edges) or not manifold: its holes are closed where its winding "
@@ -368,6 +380,7 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
 
   LoadedSource out = fitted_source(fit, spec, SourceKind::Mesh, scales.feature, noise,
                                    "the mesh lies", "a smaller --scale keeps them");
+  out.world_from_field = frame;
   if (!open_notice.empty()) out.notices.push_back(open_notice);
   add_repair_notices(m, out);
   return out;

@@ -85,10 +85,7 @@ std::optional<std::string> to_world(ExtractionResult& result, SurfaceMesh* surfa
 }
 
 Vec3 to_field(const RigidMotion& w, Vec3 p) {
-  const Vec3 d = p - w.t;
-  return {w.R[0][0] * d.x + w.R[1][0] * d.y + w.R[2][0] * d.z,
-          w.R[0][1] * d.x + w.R[1][1] * d.y + w.R[2][1] * d.z,
-          w.R[0][2] * d.x + w.R[1][2] * d.y + w.R[2][2] * d.z};
+  return w.apply_inverse(p);
 }
 
 }  // namespace ridges
