@@ -4,6 +4,7 @@
 #include <tbb/global_control.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "ridges/extract/confidence.hpp"
@@ -60,6 +61,76 @@ TEST(SplineFit, RefinementReproducesTheCoarseField) {
       EXPECT_NEAR(ja.value(), jb.value(), 1e-12) << "degree " << degree;
       EXPECT_NEAR(ja(1, 1, 0), jb(1, 1, 0), 1e-9) << "degree " << degree;
     }
+  }
+}
+
+// A torus (radii R, r) as the fit sees a mesh of it: samples with exact normals, the exact
+// signed distance as start, free within the band mesh_field uses, three knots per feature L.
+struct TorusFit {
+  FitGrid grid;
+  std::vector<FitSample> samples;
+  SplineFitOptions options;
+
+  TorusFit(double R, double r, double L) {
+    const double h = L / 3;
+    const int nu = static_cast<int>(2 * std::numbers::pi * R / (0.5 * h)) + 8;
+    const int nv = static_cast<int>(2 * std::numbers::pi * r / (0.5 * h)) + 8;
+    for (int i = 0; i < nu; ++i)
+      for (int j = 0; j < nv; ++j) {
+        const double u = 2 * std::numbers::pi * i / nu, v = 2 * std::numbers::pi * j / nv;
+        const Vec3 n{std::cos(v) * std::cos(u), std::cos(v) * std::sin(u), std::sin(v)};
+        samples.push_back({Vec3{R * std::cos(u), R * std::sin(u), 0} + r * n, n,
+                           (2 * std::numbers::pi * R / nu) * (2 * std::numbers::pi * r / nv)});
+      }
+    grid.degree = 5;
+    grid.spacing = h;
+    const int pad = grid.degree + 4;
+    const Index3 cells{static_cast<int>(2 * (R + r) / h) + 2 * pad,
+                       static_cast<int>(2 * (R + r) / h) + 2 * pad,
+                       static_cast<int>(2 * r / h) + 2 * pad};
+    grid.size = cells;
+    grid.origin = {-(R + r) - pad * h, -(R + r) - pad * h, -r - pad * h};
+    for (int k = 0; k < cells[2]; ++k)
+      for (int j = 0; j < cells[1]; ++j)
+        for (int i = 0; i < cells[0]; ++i) {
+          const Vec3 p = grid.origin + h * Vec3{double(i), double(j), double(k)};
+          const double d = std::hypot(std::hypot(p.x, p.y) - R, p.z) - r;
+          grid.values.push_back(d);
+          grid.free.push_back(std::abs(d) < (grid.degree + 3) * h ? 1 : 0);
+        }
+    options.feature_scale = L;
+  }
+};
+
+// A fit that is retried finer when it strays may stop early (SplineFitOptions::give_up): the
+// offsets after give_up_check iterations must be near the converged ones, so that a fit giving
+// up would have strayed at the end too (mesh_field gives up only at twice its thresholds).
+TEST(SplineFit, GivesUpEarlyOnlyWhenItWouldStrayAtTheEnd) {
+  const auto clearly_lost = [](const SplineFitReport& r) { return r.lost_share > 2e-3; };
+  {
+    TorusFit thin(1.0, 0.06, 0.9);  // a tube far thinner than the feature scale
+    FitGrid whole = thin.grid;
+    const SplineFitReport end = fit_spline(whole, thin.samples, thin.options);
+    thin.options.give_up = clearly_lost;
+    const SplineFitReport early = fit_spline(thin.grid, thin.samples, thin.options);
+    EXPECT_TRUE(early.gave_up);
+    EXPECT_EQ(early.iterations, thin.options.give_up_check);
+    EXPECT_GT(end.iterations, early.iterations);
+    EXPECT_GT(end.lost_share, 1e-3);
+    // Measured: lost share 0.1 both, rms offset 0.1200 against 0.1189 at the end.
+    EXPECT_NEAR(early.lost_share, end.lost_share, 0.1 * end.lost_share);
+    EXPECT_NEAR(early.rms_offset, end.rms_offset, 0.1 * end.rms_offset);
+  }
+  {
+    TorusFit thick(1.0, 0.45, 0.3);  // the tube is three features thick: nothing is lost
+    FitGrid plain = thick.grid;
+    const SplineFitReport a = fit_spline(plain, thick.samples, thick.options);
+    thick.options.give_up = clearly_lost;
+    const SplineFitReport b = fit_spline(thick.grid, thick.samples, thick.options);
+    EXPECT_FALSE(b.gave_up);
+    EXPECT_LT(a.lost_share, 1e-3);
+    EXPECT_EQ(a.iterations, b.iterations);
+    EXPECT_EQ(plain.values, thick.grid.values);  // the check changes nothing it does not stop
   }
 }
 

@@ -347,7 +347,9 @@ SplineFitReport solve_level(FitGrid& grid, const std::vector<FitSample>& samples
   if (grid.degree % 2 == 1 && options.feature_scale > kDirectRatio * grid.spacing) {
     FitGrid coarse = coarser_grid(grid);
     if (samples_inside(coarse, samples)) {
-      solve_level(coarse, samples, options, control);
+      SplineFitOptions start = options;
+      start.give_up = nullptr;  // only the finest level's offsets are the fit's
+      solve_level(coarse, samples, start, control);
       refine_grid(coarse, grid);
     }
   }
@@ -382,6 +384,19 @@ SplineFitReport solve_level(FitGrid& grid, const std::vector<FitSample>& samples
     for (std::size_t i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
     report.iterations = it + 1;
     control.report("fitting the field", static_cast<double>(report.iterations) / iterations);
+    if (options.give_up && report.iterations == options.give_up_check &&
+        residual > options.tolerance * rhs_norm) {
+      std::vector<double> values = grid.values;
+      for (std::size_t i = 0; i < n; ++i) values[problem.free_indices()[i]] += x[i];
+      SplineFitReport early = report;
+      problem.offsets(values, options.lost_fraction * options.feature_scale, early);
+      if (options.give_up(early)) {
+        early.gave_up = true;
+        early.relative_residual = residual / rhs_norm;
+        grid.values.swap(values);
+        return early;
+      }
+    }
   }
   report.relative_residual = rhs_norm > 0 ? residual / rhs_norm : 0.0;
   const std::vector<std::size_t>& free = problem.free_indices();

@@ -91,7 +91,8 @@ double start_value(const FitGrid& grid, Vec3 p) {
 
 FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSample> samples,
                           double feature_scale, int degree, const RunControl& control,
-                          const WindingNumber* winding) {
+                          const WindingNumber* winding,
+                          std::function<bool(const SplineFitReport&)> give_up) {
   const double h = level_set.voxelSize()[0];
   const openvdb::CoordBBox active = level_set.evalActiveVoxelBoundingBox();
   if (active.empty()) throw Error("the distance field is empty");
@@ -137,6 +138,7 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
 
   SplineFitOptions options;
   options.feature_scale = feature_scale;
+  options.give_up = std::move(give_up);
   FittedField out;
   out.samples = samples.size();
   out.report = fit_spline(grid, samples, options, control);

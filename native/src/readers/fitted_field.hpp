@@ -2,6 +2,8 @@
 // field for meshes, whose isosurface stays on the input and carries no facets.
 #pragma once
 
+#include <functional>
+
 #include <openvdb/openvdb.h>
 
 #include <string>
@@ -25,10 +27,12 @@ struct FittedField {
 // narrow band covers every sample by more than the degree. The samples' normals are turned to
 // point up the level set's gradient. With `winding` (open meshes), `level_set` is an unsigned
 // distance and the generalised winding number gives its sign, everywhere in the fit's box (also
-// where it closes the holes), and so also for the normals. ridges::Cancelled through `control`.
+// where it closes the holes), and so also for the normals. `give_up` as SplineFitOptions's (a
+// caller that retries finer stops a straying fit early). ridges::Cancelled through `control`.
 FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSample> samples,
                           double feature_scale, int degree, const RunControl& control,
-                          const WindingNumber* winding = nullptr);
+                          const WindingNumber* winding = nullptr,
+                          std::function<bool(const SplineFitReport&)> give_up = {});
 
 // Three significant digits, as notices print their figures.
 std::string notice_number(double v);

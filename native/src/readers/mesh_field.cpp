@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -222,7 +223,8 @@ double misoriented_share(const WindingNumber& w, const std::vector<Vec3>& v,
 FittedField fit_mesh(const CheckedMesh& m, const std::vector<Vec3>& vertices,
                      const std::vector<std::array<std::int32_t, 3>>& triangles,
                      const MeshScales& scales, const SourceSpec& spec, const RunControl& control,
-                     const WindingNumber* winding) {
+                     const WindingNumber* winding,
+                     std::function<bool(const SplineFitReport&)> give_up) {
   const float half_width = static_cast<float>(spec.degree + 3);
   check_memory(narrow_band_bytes(m.area, scales.voxel, 2 * half_width),
                "mesh: at this feature scale the distance field", "use a larger --scale");
@@ -245,7 +247,7 @@ FittedField fit_mesh(const CheckedMesh& m, const std::vector<Vec3>& vertices,
   // gave the camel 2.4x the ridges).
   sampling.spacing = scales.voxel;
   return fit_level_set(*level_set, sample_mesh(vertices, triangles, sampling), scales.feature,
-                       spec.degree, control.part(0.3, 1), winding);
+                       spec.degree, control.part(0.3, 1), winding, std::move(give_up));
 }
 
 }  // namespace
@@ -364,17 +366,30 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
   // noise-driven scale loses parts (thin legs, fingers) or detail (the fit strays from the mesh
   // by more than its noise), the scale is halved, down to a few edges.
   MeshScales scales = mesh_scales(spec, size, m.longest, measures);
-  FittedField fit = fit_mesh(m, vertices, triangles, scales, spec, control.part(0, 0.5), inside);
   const MeshScales finest = finest_scales(size, measures);
-  for (double part = 0.5; spec.scale <= 0 && spec.resolution <= 0 &&
-                          finest.feature < scales.feature &&
-                          (fit.report.lost_share > kLostShare ||
-                           fit.report.rms_offset > kDetailRatio * std::max(noise, 1e-300));) {
+  // A fit strays when it lost parts or detail; one that strays by twice as much after a few
+  // iterations gives up there (its offsets are then within a few % of the converged ones,
+  // SplineFit.GivesUpEarlyOnlyWhenItWouldStrayAtTheEnd), so only fits near the thresholds run on.
+  const auto strays = [noise](const SplineFitReport& r, double margin = 1) {
+    return r.lost_share > margin * kLostShare ||
+           r.rms_offset > margin * kDetailRatio * std::max(noise, 1e-300);
+  };
+  const auto may_halve = [&](const MeshScales& s) {
+    return spec.scale <= 0 && spec.resolution <= 0 && finest.feature < s.feature;
+  };
+  const auto give_up = [&](const MeshScales& s) -> std::function<bool(const SplineFitReport&)> {
+    if (!may_halve(s)) return {};
+    return [strays](const SplineFitReport& r) { return strays(r, 2); };
+  };
+  FittedField fit =
+      fit_mesh(m, vertices, triangles, scales, spec, control.part(0, 0.5), inside, give_up(scales));
+  for (double part = 0.5; may_halve(scales) && (fit.report.gave_up || strays(fit.report));) {
     // Half the scale each time, down to a few edges (each fit costs about 4x the last).
     scales.feature = std::max(0.5 * scales.feature, finest.feature);
     scales.voxel = knot_spacing(scales.feature, size);
     const double next = part + 0.5 * (1 - part);
-    fit = fit_mesh(m, vertices, triangles, scales, spec, control.part(part, next), inside);
+    fit = fit_mesh(m, vertices, triangles, scales, spec, control.part(part, next), inside,
+                   give_up(scales));
     part = next;
   }
 

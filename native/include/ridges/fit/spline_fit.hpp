@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "ridges/field/coefficient_source.hpp"
@@ -34,6 +35,17 @@ struct FitGrid {
   std::vector<std::uint8_t> free;  // 1: fitted; 0: kept
 };
 
+struct SplineFitReport {
+  int iterations = 0;
+  double relative_residual = 0;
+  // |f| / |grad f| at the samples after the fit (a first-order distance to the isosurface).
+  double rms_offset = 0, max_offset = 0;
+  // Share of the samples' weight farther than lost_fraction * feature_scale: parts of the input
+  // the field could not follow (thinner than about the feature scale).
+  double lost_share = 0;
+  bool gave_up = false;  // stopped by SplineFitOptions::give_up: the offsets are those then
+};
+
 struct SplineFitOptions {
   // Size of the smallest feature that counts (model units): the penalty's length scale.
   double feature_scale = 1;
@@ -55,16 +67,13 @@ struct SplineFitOptions {
   double lost_fraction = 0.25;
   int max_iterations = 80;
   double tolerance = 1e-4;  // relative residual of the normal equations
-};
-
-struct SplineFitReport {
-  int iterations = 0;
-  double relative_residual = 0;
-  // |f| / |grad f| at the samples after the fit (a first-order distance to the isosurface).
-  double rms_offset = 0, max_offset = 0;
-  // Share of the samples' weight farther than lost_fraction * feature_scale: parts of the input
-  // the field could not follow (thinner than about the feature scale).
-  double lost_share = 0;
+  // A caller that retries at a finer scale when the fit strays (lost parts, lost detail) can
+  // stop a fit early: after `give_up_check` iterations the offsets are measured, and when
+  // give_up(report) says so the fit ends there, with SplineFitReport::gave_up. From a distance
+  // field the offsets are by then near the converged ones (within 1 % on a thin torus), not
+  // above them: give up with a margin over the thresholds the retry uses.
+  std::function<bool(const SplineFitReport&)> give_up;
+  int give_up_check = 20;
 };
 
 // The levels of the solver (nested iteration: each level starts from the next coarser one's
