@@ -386,16 +386,21 @@ SplineFitReport solve_level(FitGrid& grid, const std::vector<FitSample>& samples
     control.report("fitting the field", static_cast<double>(report.iterations) / iterations);
     if (options.give_up && report.iterations == options.give_up_check &&
         residual > options.tolerance * rhs_norm) {
-      std::vector<double> values = grid.values;
-      for (std::size_t i = 0; i < n; ++i) values[problem.free_indices()[i]] += x[i];
+      // The iterate in place, the free start values kept aside to be put back exactly.
+      const std::vector<std::size_t>& free = problem.free_indices();
+      std::vector<double> start(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        start[i] = grid.values[free[i]];
+        grid.values[free[i]] += x[i];
+      }
       SplineFitReport early = report;
-      problem.offsets(values, options.lost_fraction * options.feature_scale, early);
+      problem.offsets(grid.values, options.lost_fraction * options.feature_scale, early);
       if (options.give_up(early)) {
         early.gave_up = true;
         early.relative_residual = residual / rhs_norm;
-        grid.values.swap(values);
         return early;
       }
+      for (std::size_t i = 0; i < n; ++i) grid.values[free[i]] = start[i];
     }
   }
   report.relative_residual = rhs_norm > 0 ? residual / rhs_norm : 0.0;
