@@ -295,12 +295,32 @@ TEST(PointFit, PointCloudOfTheEllipsoidGivesItsRidges) {
   ExtractionOptions o;
   o.min_confidence = 0.5;
   ExtractionResult r = extract_ridges(src.surface, options_for_source(o, src));
+  to_world(r, nullptr, src.world_from_field, std::nullopt);  // the cloud's own frame
   const test::EllipsoidRidges truth(3, 2, 1);
   truth.move_back(r, R, t);
   const test::EllipsoidMatch m = truth.match(r);
-  EXPECT_LE(m.ridges, 20u);
-  EXPECT_GE(m.length_on[0], 0.7);
-  EXPECT_GE(m.covered[0], 0.85);
+  // The same cloud unrotated: the fit turns with the cloud (its own frame, fit/mesh_frame.hpp).
+  std::vector<Vec3> plain_points;
+  const TriangleMesh plain_mesh = test::meshed_ellipsoid(3, 2, 1, 50);
+  for (std::size_t i = 0; i < plain_mesh.xyz.size(); i += 3)
+    plain_points.push_back({plain_mesh.xyz[i], plain_mesh.xyz[i + 1], plain_mesh.xyz[i + 2]});
+  const LoadedSource plain_src = points_to_surface(plain_points, spec);
+  ExtractionResult plain = extract_ridges(plain_src.surface, options_for_source(o, plain_src));
+  to_world(plain, nullptr, plain_src.world_from_field, std::nullopt);
+  const test::RidgeAgreement ag = test::agreement(plain, r, 0.005 * truth.diagonal());
+  std::printf(
+      "rotated cloud: %zu ridges, max %.3f on the truth, %.3f covered, min %.3f on; "
+      "against the unrotated cloud max %.3f %.3f, min %.3f %.3f\n",
+      m.ridges, m.length_on[0], m.covered[0], m.length_on[1], ag.share[0][0], ag.share[0][1],
+      ag.share[1][0], ag.share[1][1]);
+  // Measured 8 ridges, 0.87 on, 0.99 covered; max ridges 0.98 / 0.87 of the unrotated cloud's
+  // (on a grid fixed in the world: 17 ridges, 0.78 on, 0.87 / 0.77). The sparse cloud's weak
+  // min ridges still move (0.54 / 0.45).
+  EXPECT_LE(m.ridges, 12u);
+  EXPECT_GE(m.length_on[0], 0.8);
+  EXPECT_GE(m.covered[0], 0.95);
+  EXPECT_GE(ag.share[0][0], 0.8);
+  EXPECT_GE(ag.share[0][1], 0.8);
   EXPECT_EQ(m.umbilics_near, 4u);
   EXPECT_EQ(m.umbilics_spurious, 0u);
 }

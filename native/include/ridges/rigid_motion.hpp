@@ -17,11 +17,11 @@ struct RigidMotion {
             R[2][0] * v.x + R[2][1] * v.y + R[2][2] * v.z};
   }
   // R^T (p - t): from the world back to field coordinates.
-  Vec3 apply_inverse(Vec3 p) const {
-    const Vec3 d = p - t;
-    return {R[0][0] * d.x + R[1][0] * d.y + R[2][0] * d.z,
-            R[0][1] * d.x + R[1][1] * d.y + R[2][1] * d.z,
-            R[0][2] * d.x + R[1][2] * d.y + R[2][2] * d.z};
+  Vec3 apply_inverse(Vec3 p) const { return rotate_inverse(p - t); }
+  Vec3 rotate_inverse(Vec3 v) const {
+    return {R[0][0] * v.x + R[1][0] * v.y + R[2][0] * v.z,
+            R[0][1] * v.x + R[1][1] * v.y + R[2][1] * v.z,
+            R[0][2] * v.x + R[1][2] * v.y + R[2][2] * v.z};
   }
   bool is_identity() const {
     for (int i = 0; i < 3; ++i)

@@ -85,26 +85,22 @@ std::vector<Matrix> even_rotations(int n) {
 
 }  // namespace
 
-MeshFrame mesh_frame(const std::vector<Vec3>& vertices,
-                     const std::vector<std::array<std::int32_t, 3>>& triangles) {
+MeshFrame surface_frame(const std::vector<FitSample>& samples) {
   FourthMoment M;
   Vec3 centroid{0, 0, 0};
   double area = 0;
-  for (const auto& t : triangles) {
-    const Vec3 a = vertices[t[0]], b = vertices[t[1]], c = vertices[t[2]];
-    const Vec3 n = cross(b - a, c - a);
-    const double twice = norm(n);
-    if (!(twice > 0)) continue;
-    const double w = 0.5 * twice;
-    area += w;
-    centroid = centroid + (w / 3) * (a + b + c);
-    const double u[3] = {n.x / twice, n.y / twice, n.z / twice};
+  for (const FitSample& s : samples) {
+    const double length = norm(s.normal);
+    if (!(s.weight > 0) || !(length > 0)) continue;
+    area += s.weight;
+    centroid = centroid + s.weight * s.position;
+    const double u[3] = {s.normal.x / length, s.normal.y / length, s.normal.z / length};
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j)
         for (int k = 0; k < 3; ++k)
-          for (int l = 0; l < 3; ++l) M.m[i][j][k][l] += w * u[i] * u[j] * u[k] * u[l];
+          for (int l = 0; l < 3; ++l) M.m[i][j][k][l] += s.weight * u[i] * u[j] * u[k] * u[l];
   }
-  if (!(area > 0)) throw Error("mesh frame: no triangle has an area");
+  if (!(area > 0)) throw Error("surface frame: no sample has a weight and a normal");
   for (auto& a : M.m)
     for (auto& b : a)
       for (auto& c : b)
@@ -131,13 +127,12 @@ MeshFrame mesh_frame(const std::vector<Vec3>& vertices,
   // makes a reflection.
   const Eigen::Vector3d c{centroid.x / area, centroid.y / area, centroid.z / area};
   Eigen::Vector3d m2 = Eigen::Vector3d::Zero(), m3 = Eigen::Vector3d::Zero();
-  for (const auto& t : triangles) {
-    const Vec3 a = vertices[t[0]], b = vertices[t[1]], d = vertices[t[2]];
-    const double w = 0.5 * norm(cross(b - a, d - a));
-    const Vec3 g = (1.0 / 3) * (a + b + d);
-    const Eigen::Vector3d x = Q.transpose() * (Eigen::Vector3d{g.x, g.y, g.z} - c);
-    m2 += w * x.cwiseProduct(x);
-    m3 += w * x.cwiseProduct(x).cwiseProduct(x);
+  for (const FitSample& s : samples) {
+    if (!(s.weight > 0) || !(norm(s.normal) > 0)) continue;
+    const Eigen::Vector3d x =
+        Q.transpose() * (Eigen::Vector3d{s.position.x, s.position.y, s.position.z} - c);
+    m2 += s.weight * x.cwiseProduct(x);
+    m3 += s.weight * x.cwiseProduct(x).cwiseProduct(x);
   }
   int order[3] = {0, 1, 2};
   std::sort(order, order + 3, [&](int i, int j) { return m2[i] > m2[j]; });
@@ -162,6 +157,19 @@ MeshFrame mesh_frame(const std::vector<Vec3>& vertices,
   out.world_from_frame.t = {c.x(), c.y(), c.z()};
   out.alignment = best;
   return out;
+}
+
+MeshFrame mesh_frame(const std::vector<Vec3>& vertices,
+                     const std::vector<std::array<std::int32_t, 3>>& triangles) {
+  // Each triangle as a sample at its centroid, with its normal and area.
+  std::vector<FitSample> samples;
+  samples.reserve(triangles.size());
+  for (const auto& t : triangles) {
+    const Vec3 a = vertices[t[0]], b = vertices[t[1]], c = vertices[t[2]];
+    const Vec3 n = cross(b - a, c - a);
+    samples.push_back({(1.0 / 3) * (a + b + c), n, 0.5 * norm(n)});
+  }
+  return surface_frame(samples);
 }
 
 }  // namespace ridges

@@ -11,6 +11,7 @@
 #include "memory_guard.hpp"
 #include "mesh_grids.hpp"
 #include "ridges/error.hpp"
+#include "ridges/fit/mesh_frame.hpp"
 #include "ridges/fit/point_samples.hpp"
 #include "ridges/point_grid.hpp"
 #include "ridges/readers/source_defaults.hpp"
@@ -168,6 +169,14 @@ LoadedSource points_to_surface(const std::vector<Vec3>& pts, const SourceSpec& s
   if (samples.samples.size() < 4)
     throw Error("the point cloud is too sparse: fewer than 4 points have 10 neighbours within " +
                 std::to_string(2.5 * spacing));
+  // The fit happens in the cloud's own frame (fit/mesh_frame.hpp), so it turns with the cloud.
+  const RigidMotion frame = surface_frame(samples.samples).world_from_frame;
+  std::vector<Vec3> local(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) local[i] = frame.apply_inverse(pts[i]);
+  for (FitSample& s : samples.samples) {
+    s.position = frame.apply_inverse(s.position);
+    s.normal = frame.rotate_inverse(s.normal);
+  }
   const double feature = spec.scale;
   const double voxel = knot_spacing(feature, size);
   // Spheres close the gaps between points; OpenVDB skips spheres under 1.5 voxels.
@@ -176,13 +185,15 @@ LoadedSource points_to_surface(const std::vector<Vec3>& pts, const SourceSpec& s
   check_memory(narrow_band_bytes(cloud.shell_area(), voxel, 2.0 * half_width),
                "point cloud: at this feature scale the distance field", "use a larger --scale");
   const openvdb::FloatGrid::Ptr solid =
-      solid_level_set(pts, voxel, radius, half_width, control.part(0.1, 0.3));
+      solid_level_set(local, voxel, radius, half_width, control.part(0.1, 0.3));
   const FittedField fit =
       fit_level_set(*solid, std::move(samples.samples), feature, spec.degree, control.part(0.3, 1));
 
-  return fitted_source(fit, spec, SourceKind::Points, feature,
-                       std::min(samples.noise, kMaxNoise * size), "the points lie",
-                       "or the cloud is open; without --scale: the distance field of spheres");
+  LoadedSource out = fitted_source(
+      fit, spec, SourceKind::Points, feature, std::min(samples.noise, kMaxNoise * size),
+      "the points lie", "or the cloud is open; without --scale: the distance field of spheres");
+  out.world_from_field = frame;
+  return out;
 }
 
 }  // namespace ridges

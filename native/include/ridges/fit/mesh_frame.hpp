@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "ridges/fit/spline_fit.hpp"
 #include "ridges/rigid_motion.hpp"
 #include "ridges/vec3.hpp"
 
@@ -31,5 +32,9 @@ struct MeshFrame {
 // Throws ridges::Error when no triangle has area.
 MeshFrame mesh_frame(const std::vector<Vec3>& vertices,
                      const std::vector<std::array<std::int32_t, 3>>& triangles);
+// The same from oriented or unoriented samples (a point cloud's PCA normals: the objective does
+// not see a normal's sign), each weighted by the area it stands for. Throws ridges::Error when
+// no sample has a weight and a normal.
+MeshFrame surface_frame(const std::vector<FitSample>& samples);
 
 }  // namespace ridges
