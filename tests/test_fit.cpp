@@ -138,12 +138,8 @@ TEST(MeshMeasures, NoiseSeesJitterNotCurvatureOrSampling) {
   // A finely meshed sphere of radius 1: smooth, whatever its triangles; jitter of 1e-3 along the
   // normals is measured as such.
   const TriangleMesh clean = test::meshed_ellipsoid(1, 1, 1, 60);
-  std::vector<Vec3> v;
-  for (std::size_t i = 0; i < clean.xyz.size(); i += 3)
-    v.push_back({clean.xyz[i], clean.xyz[i + 1], clean.xyz[i + 2]});
-  std::vector<std::array<std::int32_t, 3>> t;
-  for (std::size_t i = 0; i < clean.faces.size(); i += 3)
-    t.push_back({clean.faces[i], clean.faces[i + 1], clean.faces[i + 2]});
+  const std::vector<Vec3> v = vertices_of(clean);
+  const std::vector<std::array<std::int32_t, 3>> t = test::triangles_of(clean);
   std::vector<Vec3> projected = v, jittered = v;
   std::mt19937_64 rng(3);
   std::normal_distribution<double> n(0, 1e-3);
@@ -192,6 +188,17 @@ ExtractionResult extract_mesh(const TriangleMesh& mesh, LoadedSource* out = null
   return r;
 }
 
+// Issue 11's acceptance for the meshed ellipsoid at the defaults (the min ridges' cover is
+// checked with everything kept: the weak one is hidden by default).
+void expect_issue_11_acceptance(const test::EllipsoidMatch& m) {
+  EXPECT_LE(m.ridges, 10u);
+  EXPECT_GE(m.length_on[0], 0.95) << "max ridges";
+  EXPECT_GE(m.covered[0], 0.95) << "max ridges";
+  EXPECT_GE(m.length_on[1], 0.95) << "min ridges";
+  EXPECT_EQ(m.umbilics_near, 4u);
+  EXPECT_EQ(m.umbilics_spurious, 0u);
+}
+
 // Issue 11's meshed ellipsoid: x^2/9 + y^2/4 + z^2 = 1 meshed from 100 samples along its longest
 // side, vertices where the sampled function crosses (not on the surface).
 TEST(MeshFit, MeshedEllipsoidGivesItsRidgesAndUmbilics) {
@@ -206,12 +213,7 @@ TEST(MeshFit, MeshedEllipsoidGivesItsRidgesAndUmbilics) {
     const test::EllipsoidMatch m = truth.match(shown, 0.005 * d, 0.01 * d);
     SCOPED_TRACE(std::to_string(samples) + " samples, feature scale " +
                  std::to_string(src.feature_scale));
-    EXPECT_LE(m.ridges, 10u);
-    EXPECT_GE(m.length_on[0], 0.95) << "max ridges";
-    EXPECT_GE(m.covered[0], 0.95) << "max ridges";
-    EXPECT_GE(m.length_on[1], 0.95) << "min ridges";
-    EXPECT_EQ(m.umbilics_near, 4u);
-    EXPECT_EQ(m.umbilics_spurious, 0u);
+    expect_issue_11_acceptance(m);
     // The min ridge x = 0 is weak (k2 barely changes across it): the field has it, but at
     // confidence about 0.3 the default hides it. Everything kept, it is there, less exactly.
     const test::EllipsoidMatch a = truth.match(all, 0.005 * d, 0.01 * d);
@@ -236,12 +238,7 @@ TEST(MeshFit, RotatedMeshedEllipsoidGivesTheRidgesOfTheUnrotatedOne) {
       truth.move_back(r, R, t);
       SCOPED_TRACE(std::to_string(samples) + " samples, rotation " + std::to_string(trial));
       const test::EllipsoidMatch m = truth.match(r, 0.005 * d, 0.01 * d);
-      EXPECT_LE(m.ridges, 10u);
-      EXPECT_GE(m.length_on[0], 0.95) << "max ridges";
-      EXPECT_GE(m.covered[0], 0.95) << "max ridges";
-      EXPECT_GE(m.length_on[1], 0.95) << "min ridges";
-      EXPECT_EQ(m.umbilics_near, 4u);
-      EXPECT_EQ(m.umbilics_spurious, 0u);
+      expect_issue_11_acceptance(m);
       // Measured 100 %: the same ridges as the unrotated mesh's, to the vertices' rounding.
       EXPECT_GE(test::agreement(plain, r, 0.005 * d).worst(), 0.99);
     }
@@ -283,9 +280,7 @@ TEST(PointFit, PointCloudOfTheEllipsoidGivesItsRidges) {
   const test::Rotation R = test::random_rotation(rng);
   const Vec3 t{0.4, 0.1, -0.3};
   const TriangleMesh mesh = test::meshed_ellipsoid(3, 2, 1, 50, R, t);
-  std::vector<Vec3> points;
-  for (std::size_t i = 0; i < mesh.xyz.size(); i += 3)
-    points.push_back({mesh.xyz[i], mesh.xyz[i + 1], mesh.xyz[i + 2]});
+  const std::vector<Vec3> points = vertices_of(mesh);
   SourceSpec spec;
   spec.scale = 1.5;  // the fit is used for a given scale only (points_field.cpp)
   const LoadedSource src = points_to_surface(points, spec);
@@ -300,11 +295,8 @@ TEST(PointFit, PointCloudOfTheEllipsoidGivesItsRidges) {
   truth.move_back(r, R, t);
   const test::EllipsoidMatch m = truth.match(r);
   // The same cloud unrotated: the fit turns with the cloud (its own frame, fit/mesh_frame.hpp).
-  std::vector<Vec3> plain_points;
-  const TriangleMesh plain_mesh = test::meshed_ellipsoid(3, 2, 1, 50);
-  for (std::size_t i = 0; i < plain_mesh.xyz.size(); i += 3)
-    plain_points.push_back({plain_mesh.xyz[i], plain_mesh.xyz[i + 1], plain_mesh.xyz[i + 2]});
-  const LoadedSource plain_src = points_to_surface(plain_points, spec);
+  const LoadedSource plain_src =
+      points_to_surface(vertices_of(test::meshed_ellipsoid(3, 2, 1, 50)), spec);
   ExtractionResult plain = extract_ridges(plain_src.surface, options_for_source(o, plain_src));
   to_world(plain, nullptr, plain_src.world_from_field, std::nullopt);
   const test::RidgeAgreement ag = test::agreement(plain, r, 0.005 * truth.diagonal());

@@ -18,12 +18,7 @@ struct Arrays {
 };
 
 Arrays arrays_of(const TriangleMesh& m) {
-  Arrays out;
-  for (std::size_t i = 0; i < m.xyz.size(); i += 3)
-    out.vertices.push_back({m.xyz[i], m.xyz[i + 1], m.xyz[i + 2]});
-  for (std::size_t f = 0; f < m.faces.size(); f += 3)
-    out.triangles.push_back({m.faces[f], m.faces[f + 1], m.faces[f + 2]});
-  return out;
+  return {vertices_of(m), test::triangles_of(m)};
 }
 
 Vec3 axis(const MeshFrame& f, int c) {

@@ -19,12 +19,7 @@
 namespace ridges {
 namespace {
 
-std::vector<std::array<std::int32_t, 3>> triangles_of(const TriangleMesh& m) {
-  std::vector<std::array<std::int32_t, 3>> t(m.faces.size() / 3);
-  for (std::size_t i = 0; i < t.size(); ++i)
-    t[i] = {m.faces[3 * i], m.faces[3 * i + 1], m.faces[3 * i + 2]};
-  return t;
-}
+using test::triangles_of;
 
 // The ellipsoid without the triangles whose centroid lies within `radius` of `centre`.
 TriangleMesh with_hole(const TriangleMesh& m, Vec3 centre, double radius) {

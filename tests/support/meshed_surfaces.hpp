@@ -6,7 +6,9 @@
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/VolumeToMesh.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 
 #include "ridges/readers/mesh_files.hpp"
@@ -59,6 +61,14 @@ inline TriangleMesh meshed_ellipsoid(double a, double b, double c, int samples,
   return mesh_implicit(
       [&](Vec3 p) { return p.x * p.x / (a * a) + p.y * p.y / (b * b) + p.z * p.z / (c * c) - 1; },
       -m, m, h, R, t);
+}
+
+// A mesh's triangles as index triples (vertices_of gives its vertices).
+inline std::vector<std::array<std::int32_t, 3>> triangles_of(const TriangleMesh& m) {
+  std::vector<std::array<std::int32_t, 3>> t(m.faces.size() / 3);
+  for (std::size_t i = 0; i < t.size(); ++i)
+    t[i] = {m.faces[3 * i], m.faces[3 * i + 1], m.faces[3 * i + 2]};
+  return t;
 }
 
 }  // namespace ridges::test
