@@ -14,3 +14,6 @@ target_include_directories(bench_block_average PRIVATE ${PROJECT_SOURCE_DIR}/tes
 target_link_libraries(bench_block_average PRIVATE ridges_run ridges_warnings)
 add_executable(bench_spline_fit spline_fit.cpp)
 target_link_libraries(bench_spline_fit PRIVATE ridges_fit ridges_warnings)
+add_executable(bench_confidence_calibration confidence_calibration.cpp)
+target_include_directories(bench_confidence_calibration PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(bench_confidence_calibration PRIVATE ridges_run OpenVDB::openvdb ridges_warnings)

@@ -11,6 +11,7 @@ add_executable(ridges_tests
   test_extraction.cpp
   test_stages.cpp
   test_real_data_in.cpp
+  test_confidence_model.cpp
   test_fit.cpp
   test_volume_noise.cpp
   test_isosurface_mesh.cpp

@@ -13,17 +13,18 @@ double ConfidenceModel::curvature_noise() const {
   return 0.5 * noise * std::pow(2 * std::numbers::pi / feature_scale, 2);
 }
 
+double ConfidenceModel::phi_slope_noise() const {
+  return slope_noise > 0 ? slope_noise : third_derivative_noise() / (0.5 * feature_scale);
+}
+
 double confidence_of(double z) {
   return 1 - std::exp(-0.5 * z * z);
 }
 
 void assess_ridges(std::vector<Ridge>& ridges, const ConfidenceModel& model) {
   const bool exact = model.exact();
-  const double sigma = exact ? 0.0 : model.third_derivative_noise();
   const double sigma_k = exact ? 0.0 : model.curvature_noise();
-  const double slope_sigma =
-      exact ? 0.0
-            : (model.slope_noise > 0 ? model.slope_noise : sigma / (0.5 * model.feature_scale));
+  const double slope_sigma = exact ? 0.0 : model.phi_slope_noise();
   for (Ridge& r : ridges) {
     const std::size_t n = r.points.size();
     r.confidence = 1;

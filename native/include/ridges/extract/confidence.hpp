@@ -28,6 +28,8 @@ struct ConfidenceModel {
   // Uncertainty of third derivatives (phi, b) at this scale.
   double third_derivative_noise() const;
   double curvature_noise() const;
+  // Of |grad_S phi|: slope_noise, else sigma over half a feature.
+  double phi_slope_noise() const;
 };
 
 double confidence_of(double z);
