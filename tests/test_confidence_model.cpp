@@ -1,8 +1,9 @@
 // The confidence model (extract/confidence.hpp) against what sampling alone does to a fitted
 // field: it must not claim more certainty than the spread between fits of one ellipsoid meshed
-// from shifted grids (tests/support/sampling_spread.hpp). Measured ratios (model / spread,
-// 50 samples): clean 13.7, 10.2, 17.0, 2.9, 5.0 for k1 - k2, phi1, phi2 and their slopes; with
-// vertex jitter of 0.15 grid spacings 6.4, 5.1, 9.8, 1.35, 3.0 (bench_confidence_calibration).
+// from shifted grids (tests/support/sampling_spread.hpp). Measured ratios here (model / spread,
+// 50 samples, 12.5 edges per feature): clean 10.9, 8.3, 13.4, 2.5, 3.7 for k1 - k2, phi1, phi2
+// and their slopes; with vertex jitter of 0.15 grid spacings 5.3, 4.6, 7.6, 1.20, 2.5. A model
+// that averaged the noise more (confidence.hpp's kAveragedSpacings below about 8) fails here.
 #include <gtest/gtest.h>
 
 #include "support/sampling_spread.hpp"

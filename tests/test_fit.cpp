@@ -188,13 +188,17 @@ ExtractionResult extract_mesh(const TriangleMesh& mesh, LoadedSource* out = null
   return r;
 }
 
-// Issue 11's acceptance for the meshed ellipsoid at the defaults (the min ridges' cover is
-// checked with everything kept: the weak one is hidden by default).
-void expect_issue_11_acceptance(const test::EllipsoidMatch& m) {
+// Issue 11's acceptance for the meshed ellipsoid at the defaults. The min ridges' cover is met
+// at 100 samples; at 50 the weak one (x = 0) is hidden by default and checked with everything
+// kept.
+void expect_issue_11_acceptance(const test::EllipsoidMatch& m, int samples) {
   EXPECT_LE(m.ridges, 10u);
   EXPECT_GE(m.length_on[0], 0.95) << "max ridges";
   EXPECT_GE(m.covered[0], 0.95) << "max ridges";
   EXPECT_GE(m.length_on[1], 0.95) << "min ridges";
+  if (samples >= 100) {
+    EXPECT_GE(m.covered[1], 0.95) << "min ridges";
+  }
   EXPECT_EQ(m.umbilics_near, 4u);
   EXPECT_EQ(m.umbilics_spurious, 0u);
 }
@@ -213,9 +217,11 @@ TEST(MeshFit, MeshedEllipsoidGivesItsRidgesAndUmbilics) {
     const test::EllipsoidMatch m = truth.match(shown, 0.005 * d, 0.01 * d);
     SCOPED_TRACE(std::to_string(samples) + " samples, feature scale " +
                  std::to_string(src.feature_scale));
-    expect_issue_11_acceptance(m);
-    // The min ridge x = 0 is weak (k2 barely changes across it): the field has it, but at
-    // confidence about 0.3 the default hides it. Everything kept, it is there, less exactly.
+    expect_issue_11_acceptance(m, samples);
+    // The min ridge x = 0 is weak (k2 barely changes across it). At 100 samples (20 edges per
+    // feature) the fit averages the vertices' noise and it stands out (confidence 0.81; 0.42
+    // before the model took the averaging into account, confidence.hpp); at 50 it is hidden
+    // (0.17). Everything kept, it is there, less exactly.
     const test::EllipsoidMatch a = truth.match(all, 0.005 * d, 0.01 * d);
     EXPECT_GE(a.covered[1], 0.95) << "min ridges, all kept";
     EXPECT_GE(a.length_on[1], 0.8) << "min ridges, all kept";
@@ -238,7 +244,7 @@ TEST(MeshFit, RotatedMeshedEllipsoidGivesTheRidgesOfTheUnrotatedOne) {
       truth.move_back(r, R, t);
       SCOPED_TRACE(std::to_string(samples) + " samples, rotation " + std::to_string(trial));
       const test::EllipsoidMatch m = truth.match(r, 0.005 * d, 0.01 * d);
-      expect_issue_11_acceptance(m);
+      expect_issue_11_acceptance(m, samples);
       // Measured 100 %: the same ridges as the unrotated mesh's, to the vertices' rounding.
       EXPECT_GE(test::agreement(plain, r, 0.005 * d).worst(), 0.99);
     }

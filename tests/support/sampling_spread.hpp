@@ -69,7 +69,8 @@ inline SpreadFigures sampling_spread(const SpreadSetup& s) {
     }
     fits.push_back(mesh_to_surface(mesh, spec));
   }
-  const ConfidenceModel model{fits[0].noise, fits[0].feature_scale, fits[0].slope_noise};
+  const ConfidenceModel model{fits[0].noise, fits[0].feature_scale, fits[0].slope_noise,
+                              fits[0].sample_spacing};
   char text[160];
   std::snprintf(text, sizeof text, "x^2/%.17g+y^2/%.17g+z^2/%.17g-1", s.a * s.a, s.b * s.b,
                 s.c * s.c);

@@ -1,16 +1,21 @@
 #include "ridges/extract/confidence.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace ridges {
 
+double ConfidenceModel::pass() const {
+  return spacing > 0 ? std::min(1.0, kAveragedSpacings * spacing / feature_scale) : 1.0;
+}
+
 double ConfidenceModel::third_derivative_noise() const {
-  return 0.5 * noise * std::pow(2 * std::numbers::pi / feature_scale, 3);
+  return 0.5 * pass() * noise * std::pow(2 * std::numbers::pi / feature_scale, 3);
 }
 
 double ConfidenceModel::curvature_noise() const {
-  return 0.5 * noise * std::pow(2 * std::numbers::pi / feature_scale, 2);
+  return 0.5 * pass() * noise * std::pow(2 * std::numbers::pi / feature_scale, 2);
 }
 
 double ConfidenceModel::phi_slope_noise() const {

@@ -130,7 +130,8 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   timer.stage("cells");
 
   control.report("seeds", kSeedsStart);
-  const ConfidenceModel model{options.noise, options.feature_scale, options.slope_noise};
+  const ConfidenceModel model{options.noise, options.feature_scale, options.slope_noise,
+                              options.sample_spacing};
   if (!model.exact()) plan.seeds.curvature_noise = model.curvature_noise();
   plan.seeds.gradient_floor =
       1e-9 * (result.cells.field_max - result.cells.field_min) / plan.diagonal;

@@ -107,6 +107,7 @@ Json parameters_json(const RunResult& run) {
               {"flat_curvature", e.flat_curvature},
               {"feature_scale", e.feature_scale},
               {"slope_noise", e.slope_noise},
+              {"sample_spacing", e.sample_spacing},
               {"noise", e.noise},
               {"min_confidence", e.min_confidence},
               {"threads", run.result.stats.threads}};

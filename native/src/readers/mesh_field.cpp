@@ -396,6 +396,7 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
   LoadedSource out = fitted_source(fit, spec, SourceKind::Mesh, scales.feature, noise,
                                    "the mesh lies", "a smaller --scale keeps them");
   out.world_from_field = frame;
+  out.sample_spacing = measures.median_edge;  // the vertices' jitter is white at the edges
   if (!open_notice.empty()) out.notices.push_back(open_notice);
   add_repair_notices(m, out);
   return out;

@@ -193,6 +193,7 @@ LoadedSource points_to_surface(const std::vector<Vec3>& pts, const SourceSpec& s
       fit, spec, SourceKind::Points, feature, std::min(samples.noise, kMaxNoise * size),
       "the points lie", "or the cloud is open; without --scale: the distance field of spheres");
   out.world_from_field = frame;
+  out.sample_spacing = spacing;
   return out;
 }
 

@@ -52,6 +52,7 @@ ExtractionOptions options_for_source(ExtractionOptions base, const LoadedSource&
   base.noise = source.noise;
   base.feature_scale = source.feature_scale;
   base.slope_noise = source.slope_noise;
+  base.sample_spacing = source.sample_spacing;
   return base;
 }
 

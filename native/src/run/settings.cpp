@@ -33,6 +33,7 @@ const std::vector<SettingRange>& setting_ranges() {
       {"noise", 0, INFINITY},
       {"feature_scale", 0, INFINITY},
       {"slope_noise", 0, INFINITY},
+      {"sample_spacing", 0, INFINITY},
   };
   return table;
 }
@@ -81,6 +82,7 @@ void validate_extraction_options(const ExtractionOptions& o) {
   check("noise", o.noise);
   check("feature_scale", o.feature_scale);
   check("slope_noise", o.slope_noise);
+  check("sample_spacing", o.sample_spacing);
   if (!o.max_ridges && !o.min_ridges) throw Error("no curvature selected (max, min or both)");
 }
 

@@ -2,16 +2,26 @@
 // can produce at its feature scale (DESIGN.md section 6, "confidence").
 //
 // A surface known to within `noise` (rms position error) and smoothed at feature scale L has
-// third derivatives known to within about sigma = noise (2 pi / L)^3 / 2 (noise of wavelength L,
-// half of it passed). phi and the umbilic cubic are third derivatives: a ridge point stands out
-// when phi changes by more than sigma over half a feature across the ridge, z = |grad_S phi|
-// L / 2 / sigma; an umbilic when its cubic |b| exceeds sigma, z = |b| / sigma. The confidence
-// is 1 - exp(-z^2 / 2): 0.39 at one sigma, 0.86 at two, 0.99 at three. Where k1 - k2 is within
-// the curvature noise noise (2 pi / L)^2 / 2 the principal directions, and with them phi, are
-// noise too: a ridge point's confidence is also that of z = |k1 - k2| / that noise, and the seed
-// stage counts such samples as umbilic (a meshed sphere is umbilic everywhere, not a net of
-// ridges). A source that knows the noise of phi's slope itself (a volume's voxel noise through
-// the B-spline's fourth derivatives) gives it: z = |grad_S phi| / slope_noise.
+// third derivatives known to within about sigma = pass noise (2 pi / L)^3 / 2: noise of
+// wavelength L, half of it passed, and of that the share `pass` a fit at L keeps of white noise
+// at the samples' spacing e, pass = min(1, kAveragedSpacings e / L) (below that many spacings
+// per feature all of it, above only about e / L: the fit averages it). phi and the umbilic
+// cubic are third derivatives: a ridge point stands out when phi changes by more than sigma
+// over half a feature across the ridge, z = |grad_S phi| L / 2 / sigma; an umbilic when its
+// cubic |b| exceeds sigma, z = |b| / sigma. The confidence is 1 - exp(-z^2 / 2): 0.39 at one
+// sigma, 0.86 at two, 0.99 at three. Where k1 - k2 is within the curvature noise
+// pass noise (2 pi / L)^2 / 2 the principal directions, and with them phi, are noise too: a
+// ridge point's confidence is also that of z = |k1 - k2| / that noise, and the seed stage counts
+// such samples as umbilic (a meshed sphere is umbilic everywhere, not a net of ridges). A source
+// that knows the noise of phi's slope itself (a volume's voxel noise through the B-spline's fourth
+// derivatives) gives it: z = |grad_S phi| / slope_noise.
+//
+// Measured (bench_confidence_calibration, tests/test_confidence_model.cpp): the spread between
+// fits of one ellipsoid meshed from grids shifted by random fractions of a voxel. With pass = 1
+// the model was 3-25 times that spread at 12-42 edges per feature (the slope of phi2 about
+// 0.3 L / e times, phi1's 0.12-0.2 L / e times) and 1.1-1.9 times it at 4-7 edges. 10 spacings
+// keeps it at or above every measured spread (the closest: phi1's slope at 12.6 edges with
+// vertex jitter, 1.06). The knot grid's own error is not in it (README, "Meshes").
 #pragma once
 
 #include <vector>
@@ -20,11 +30,15 @@
 
 namespace ridges {
 
+inline constexpr double kAveragedSpacings = 10;
+
 struct ConfidenceModel {
   double noise = 0;          // rms position error of the surface (0: exact)
   double feature_scale = 0;  // the scale its field was made for
   double slope_noise = 0;    // of |grad_S phi|; 0: sigma / (L / 2), the mesh model
+  double spacing = 0;        // of the samples whose white noise it is (0: pass = 1)
   bool exact() const { return !(noise > 0 && feature_scale > 0); }
+  double pass() const;  // the share of the noise a fit at feature_scale keeps
   // Uncertainty of third derivatives (phi, b) at this scale.
   double third_derivative_noise() const;
   double curvature_noise() const;

@@ -31,6 +31,10 @@ struct ExtractionOptions {
   // Noise of |grad_S phi| (field units), when the source knows it (volumes: their voxels'
   // noise through the B-spline's fourth derivatives); 0: from noise and feature_scale.
   double slope_noise = 0;
+  // The spacing of the samples whose white noise `noise` is (a mesh's median edge, a cloud's
+  // point spacing): a fit at a feature scale of many spacings averages it (confidence.hpp).
+  // 0: all of it is kept.
+  double sample_spacing = 0;
   // Ridges and umbilics below this confidence (0..1) are dropped. 0 keeps everything.
   double min_confidence = 0;
   int max_points_per_ridge = 200000;

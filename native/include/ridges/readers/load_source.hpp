@@ -51,6 +51,7 @@ struct LoadedSource {
   double feature_scale = 0;          // the scale the field was made for (0: as given)
   double noise = 0;           // rms distance of the input from the field's surface (0: exact)
   double slope_noise = 0;     // ExtractionOptions::slope_noise (0: from noise and scale)
+  double sample_spacing = 0;  // ExtractionOptions::sample_spacing (meshes, point clouds)
   double flat_curvature = 0;  // suggested ExtractionOptions::flat_curvature (source_defaults.hpp)
 };
 
