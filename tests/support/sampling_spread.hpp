@@ -17,6 +17,7 @@
 
 #include "ridges/extract/confidence.hpp"
 #include "ridges/readers/mesh_source.hpp"
+#include "ridges/run/extraction_run.hpp"
 #include "ridges/surface/surface_projection.hpp"
 #include "support/geometry_support.hpp"
 #include "support/meshed_surfaces.hpp"
@@ -38,7 +39,7 @@ struct SpreadSetup {
 // along t2. `measured` is the spread between fits (unbiased), `model` the prediction.
 struct SpreadFigures {
   std::array<double, 5> measured{}, model{};
-  double feature_scale = 0, noise = 0, spacing = 0;  // spacing: the meshing grid's (= median edge)
+  double feature_scale = 0, noise = 0, spacing = 0;  // spacing: the model's (median edge)
   int points = 0;
 };
 
@@ -46,7 +47,8 @@ inline SpreadFigures sampling_spread(const SpreadSetup& s) {
   std::mt19937_64 rng(s.seed);
   std::uniform_real_distribution<double> u(0, 1);
   std::normal_distribution<double> g(0, 1);
-  const double h = 2 * std::max({s.a, s.b, s.c}) / s.samples;
+  const double longest = 2 * std::max({s.a, s.b, s.c});
+  const double h = longest / s.samples;
   const auto f = [&](Vec3 p) {
     return p.x * p.x / (s.a * s.a) + p.y * p.y / (s.b * s.b) + p.z * p.z / (s.c * s.c) - 1;
   };
@@ -64,24 +66,26 @@ inline SpreadFigures sampling_spread(const SpreadSetup& s) {
     if (s.knots > 0) {
       if (r == 0) spec.scale = mesh_to_surface(mesh, spec).feature_scale;
       const double spread = s.knots * (static_cast<double>(r) / (s.fits - 1) - 0.5);
-      spec.resolution = static_cast<int>(
-          std::lround(2 * std::max({s.a, s.b, s.c}) / (spec.scale / 3) * (1 + spread)));
+      spec.resolution = static_cast<int>(std::lround(longest / (spec.scale / 3) * (1 + spread)));
     }
     fits.push_back(mesh_to_surface(mesh, spec));
   }
-  const ConfidenceModel model{fits[0].noise, fits[0].feature_scale, fits[0].slope_noise,
-                              fits[0].sample_spacing};
+  // What extraction would take from the first fit.
+  const ConfidenceModel model = confidence_model(options_for_source({}, fits[0]));
   char text[160];
   std::snprintf(text, sizeof text, "x^2/%.17g+y^2/%.17g+z^2/%.17g-1", s.a * s.a, s.b * s.b,
                 s.c * s.c);
-  const double m = 1.2 * std::max({s.a, s.b, s.c});
+  const double m = 0.6 * longest;
   const Surface exact = polynomial_surface(text, Box{{-m, -m, -m}, {m, m, m}});
   const double step = model.feature_scale / 10;
-  // phi_w of a surface at q, its sign taken along the exact direction `along`.
-  const auto phi = [&](const Surface& surface, const RigidMotion& W, Vec3 q, int w, Vec3 along) {
-    const MongeJet j = monge_jet_at(surface, project_to_surface(surface, W.apply_inverse(q)));
-    const double sign = dot(W.rotate(w == 1 ? j.t1 : j.t2), along) < 0 ? -1 : 1;
-    return std::pair{j, sign * (w == 1 ? j.phi1 : j.phi2)};
+  // The jet of a fit at world point q, and its phi_w signed along the exact direction `along`.
+  const auto jet_at = [](const LoadedSource& fit, Vec3 q) {
+    const Vec3 local = fit.world_from_field.apply_inverse(q);
+    return monge_jet_at(fit.surface, project_to_surface(fit.surface, local));
+  };
+  const auto signed_phi = [](const LoadedSource& fit, const MongeJet& j, int w, Vec3 along) {
+    const double sign = dot(fit.world_from_field.rotate(w == 1 ? j.t1 : j.t2), along) < 0 ? -1 : 1;
+    return sign * (w == 1 ? j.phi1 : j.phi2);
   };
   SpreadFigures out;
   std::array<double, 5> sum{};
@@ -93,17 +97,16 @@ inline SpreadFigures sampling_spread(const SpreadSetup& s) {
     if (e.k1 - e.k2 < 0.05 * e.k1) continue;  // directions are undefined near the umbilics
     std::vector<std::array<double, 5>> v(fits.size());
     for (std::size_t r = 0; r < fits.size(); ++r) {
-      const Surface& fs = fits[r].surface;
-      const RigidMotion& W = fits[r].world_from_field;
-      const auto [j, p1] = phi(fs, W, p, 1, e.t1);
+      const LoadedSource& fit = fits[r];
+      const MongeJet j = jet_at(fit, p);
       v[r][0] = j.k1 - j.k2;
-      v[r][1] = p1;
-      v[r][2] = phi(fs, W, p, 2, e.t2).second;
+      v[r][1] = signed_phi(fit, j, 1, e.t1);
+      v[r][2] = signed_phi(fit, j, 2, e.t2);
       for (int w = 1; w <= 2; ++w) {
         const Vec3 t = w == 1 ? e.t1 : e.t2;
-        v[r][2 + w] =
-            (phi(fs, W, p + step * t, w, t).second - phi(fs, W, p - step * t, w, t).second) /
-            (2 * step);
+        const double ahead = signed_phi(fit, jet_at(fit, p + step * t), w, t);
+        const double behind = signed_phi(fit, jet_at(fit, p - step * t), w, t);
+        v[r][2 + w] = (ahead - behind) / (2 * step);
       }
     }
     for (int q = 0; q < 5; ++q) {
@@ -119,7 +122,7 @@ inline SpreadFigures sampling_spread(const SpreadSetup& s) {
   out.model = {model.curvature_noise(), sigma, sigma, slope, slope};
   out.feature_scale = model.feature_scale;
   out.noise = model.noise;
-  out.spacing = h;
+  out.spacing = model.spacing;
   return out;
 }
 

@@ -22,6 +22,10 @@ double ConfidenceModel::phi_slope_noise() const {
   return slope_noise > 0 ? slope_noise : third_derivative_noise() / (0.5 * feature_scale);
 }
 
+ConfidenceModel confidence_model(const ExtractionOptions& o) {
+  return {o.noise, o.feature_scale, o.slope_noise, o.sample_spacing};
+}
+
 double confidence_of(double z) {
   return 1 - std::exp(-0.5 * z * z);
 }

@@ -130,8 +130,7 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   timer.stage("cells");
 
   control.report("seeds", kSeedsStart);
-  const ConfidenceModel model{options.noise, options.feature_scale, options.slope_noise,
-                              options.sample_spacing};
+  const ConfidenceModel model = confidence_model(options);
   if (!model.exact()) plan.seeds.curvature_noise = model.curvature_noise();
   plan.seeds.gradient_floor =
       1e-9 * (result.cells.field_max - result.cells.field_min) / plan.diagonal;

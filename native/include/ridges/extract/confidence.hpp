@@ -20,12 +20,13 @@
 // fits of one ellipsoid meshed from grids shifted by random fractions of a voxel. With pass = 1
 // the model was 3-25 times that spread at 12-42 edges per feature (the slope of phi2 about
 // 0.3 L / e times, phi1's 0.12-0.2 L / e times) and 1.1-1.9 times it at 4-7 edges. 10 spacings
-// keeps it at or above every measured spread (the closest: phi1's slope at 12.6 edges with
+// keeps it at or above every measured spread (the closest: phi1's slope at 12.8 edges with
 // vertex jitter, 1.06). The knot grid's own error is not in it (README, "Meshes").
 #pragma once
 
 #include <vector>
 
+#include "ridges/extract/extraction_options.hpp"
 #include "ridges/extract/extraction_result.hpp"
 
 namespace ridges {
@@ -45,6 +46,9 @@ struct ConfidenceModel {
   // Of |grad_S phi|: slope_noise, else sigma over half a feature.
   double phi_slope_noise() const;
 };
+
+// The model of a run's options (noise, feature_scale, slope_noise, sample_spacing).
+ConfidenceModel confidence_model(const ExtractionOptions& options);
 
 double confidence_of(double z);
 
