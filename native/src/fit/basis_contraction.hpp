@@ -18,11 +18,12 @@ constexpr int kMaxN = kMaxDegree + 1;
 constexpr int kOrders = 4;  // value, first, second and third derivatives
 
 // Per sample: the first coefficient of its block and, per axis, the n basis functions and their
-// first three derivatives (computed once; every iteration reuses them).
+// first three derivatives (computed once; every iteration reuses them). Not initialised: the fit
+// writes the n entries it reads, and an array of them is large (zeroing it first was slow).
 struct SampleBasis {
-  Index3 first{};
-  double b[3][kOrders][kMaxN] = {};  // [axis][order][function]
-  double x[kMaxN][kOrders] = {};     // b[0] transposed: [function][order]
+  Index3 first;
+  double b[3][kOrders][kMaxN];  // [axis][order][function]
+  double x[kMaxN][kOrders];     // b[0] transposed: [function][order]
 };
 
 using Derivatives = double[kOrders][kOrders][kOrders];  // [a][b][c]: d/dx^a dy^b dz^c

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <string>
 #include <tuple>
@@ -59,43 +60,50 @@ class FitProblem {
         grid_field_domain(DenseGrid{grid.size, {h, h, h}, grid.origin, {}}, grid.degree);
     for (int a = 0; a < 3; ++a)
       knots_.push_back(KnotVector::uniform(grid.degree, grid.size[a], box.lo[a], box.hi[a]));
-    std::vector<SampleBasis> basis(samples.size());
-    tbb::parallel_for(std::size_t(0), samples.size(), [&](std::size_t i) {
-      SampleBasis& s = basis[i];
-      double tmp[(KnotVector::kMaxDerivative + 1) * kMaxN];
-      for (int a = 0; a < 3; ++a) {
-        const KnotVector& kv = knots_[a];
-        const int cell = kv.find_cell(samples[i].position[a]);
-        kv.basis_derivatives(cell, samples[i].position[a], kOrders - 1, tmp);
-        s.first[a] = kv.cell_span(cell) - grid.degree;
-        for (int k = 0; k < kOrders; ++k)
-          for (int j = 0; j < n_; ++j) s.b[a][k][j] = tmp[k * n_ + j];
-        if (a == 0)
-          for (int k = 0; k < kOrders; ++k)
-            for (int j = 0; j < n_; ++j) s.x[j][k] = tmp[k * n_ + j];
-      }
-    });
     // Samples stored by column (a square of n_ x n_ block starts in y and z), and by block
     // within a column: every pass then reads samples and coefficients in memory order (in the
-    // input's order, cache misses took a quarter of the fit's time).
+    // input's order, cache misses took a quarter of the fit's time). The order comes from the
+    // blocks' first coefficients alone, so the basis values (a kilobyte per sample) are written
+    // once, in place and in parallel: a zeroed array and a sorted copy of it cost the camel's
+    // last fit 0.7 s, more than its diagonal and a fifth of its iterations (page faults are
+    // slow on virtual machines).
+    std::vector<Index3> first(samples.size());
+    tbb::parallel_for(std::size_t(0), samples.size(), [&](std::size_t i) {
+      for (int a = 0; a < 3; ++a)
+        first[i][a] =
+            knots_[a].cell_span(knots_[a].find_cell(samples[i].position[a])) - grid.degree;
+    });
     columns_y_ = grid.size[1] / n_ + 1;
     const int columns = columns_y_ * (grid.size[2] / n_ + 1);
     std::vector<std::size_t> order(samples.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     const auto key = [&](std::size_t i) {
-      const Index3& f = basis[i].first;
-      return std::make_tuple(column_of(basis[i]), f[2], f[1], f[0], i);
+      const Index3& f = first[i];
+      return std::make_tuple(column_of(f), f[2], f[1], f[0], i);
     };
     std::sort(order.begin(), order.end(),
               [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
-    basis_.resize(order.size());
+    basis_.reset(new SampleBasis[order.size()]);  // written below, not zeroed first
     samples_.resize(order.size());
+    tbb::parallel_for(std::size_t(0), order.size(), [&](std::size_t k) {
+      const FitSample& sample = samples[order[k]];
+      SampleBasis& s = basis_[k];
+      double tmp[(KnotVector::kMaxDerivative + 1) * kMaxN];
+      for (int a = 0; a < 3; ++a) {
+        const KnotVector& kv = knots_[a];
+        const int cell = kv.find_cell(sample.position[a]);
+        kv.basis_derivatives(cell, sample.position[a], kOrders - 1, tmp);
+        for (int r = 0; r < kOrders; ++r)
+          for (int j = 0; j < n_; ++j) s.b[a][r][j] = tmp[r * n_ + j];
+        if (a == 0)
+          for (int r = 0; r < kOrders; ++r)
+            for (int j = 0; j < n_; ++j) s.x[j][r] = tmp[r * n_ + j];
+      }
+      s.first = first[order[k]];
+      samples_[k] = sample;
+    });
     column_start_.assign(columns + 1, 0);
-    for (std::size_t k = 0; k < order.size(); ++k) {
-      basis_[k] = basis[order[k]];
-      samples_[k] = samples[order[k]];
-      ++column_start_[column_of(basis_[k]) + 1];
-    }
+    for (std::size_t k = 0; k < order.size(); ++k) ++column_start_[column_of(basis_[k].first) + 1];
     for (int c = 0; c < columns; ++c) column_start_[c + 1] += column_start_[c];
   }
 
@@ -117,30 +125,46 @@ class FitProblem {
     for (std::size_t i = 0; i < y.size(); ++i) y[i] = -out_[free_[i]];
   }
 
-  // Jacobi preconditioner: the diagonal of N.
+  // Jacobi preconditioner: the diagonal of N. A block entry's diagonal is
+  // sum over (a, b, c) of weight(a, b, c) x_a(i)^2 y_b(j)^2 z_c(k)^2, summed one axis at a time
+  // (term by term it took a sixth of the camel's loading, ten iterations' worth).
   std::vector<double> diagonal() const {
+    double weight[kOrders][kOrders][kOrders] = {};
+    for (int a = 0; a < kOrders; ++a)
+      for (int b = 0; a + b < kOrders; ++b)
+        for (int c = 0; a + b + c < kOrders; ++c) {
+          const int order = a + b + c;
+          weight[a][b][c] = order == 0   ? 1.0
+                            : order == 1 ? w_unit_
+                            : order == 3 ? w_third_ * multiplicity(a, b, c)
+                                         : 0.0;
+        }
     std::fill(out_.begin(), out_.end(), 0.0);
     scatter([&](std::size_t i) {
       const SampleBasis& s = basis_[i];
       const double w = samples_[i].weight;
       double* block = out_.data() + rows_.offset(s.first);
-      for (int k = 0; k < n_; ++k)
-        for (int j = 0; j < n_; ++j)
+      double sq[3][kOrders][kMaxN];
+      for (int axis = 0; axis < 3; ++axis)
+        for (int o = 0; o < kOrders; ++o)
+          for (int j = 0; j < n_; ++j) sq[axis][o][j] = s.b[axis][o][j] * s.b[axis][o][j];
+      for (int k = 0; k < n_; ++k) {
+        double tz[kOrders][kOrders] = {};  // [a][b]: sum over c of weight z_c(k)^2
+        for (int a = 0; a < kOrders; ++a)
+          for (int b = 0; b < kOrders; ++b)
+            for (int c = 0; c < kOrders; ++c) tz[a][b] += weight[a][b][c] * sq[2][c][k];
+        for (int j = 0; j < n_; ++j) {
+          double ty[kOrders] = {};  // [a]: and over b of y_b(j)^2
+          for (int a = 0; a < kOrders; ++a)
+            for (int b = 0; b < kOrders; ++b) ty[a] += tz[a][b] * sq[1][b][j];
+          double* row = block + j * rows_.y_stride + k * rows_.z_stride;
           for (int q = 0; q < n_; ++q) {
             double sum = 0;
-            for (int a = 0; a < kOrders; ++a)
-              for (int b = 0; a + b < kOrders; ++b)
-                for (int c = 0; a + b + c < kOrders; ++c) {
-                  const int order = a + b + c;
-                  const double weight = order == 0   ? 1.0
-                                        : order == 1 ? w_unit_
-                                        : order == 3 ? w_third_ * multiplicity(a, b, c)
-                                                     : 0.0;
-                  const double v = s.b[0][a][q] * s.b[1][b][j] * s.b[2][c][k];
-                  sum += weight * v * v;
-                }
-            block[q + j * rows_.y_stride + k * rows_.z_stride] += w * sum;
+            for (int a = 0; a < kOrders; ++a) sum += ty[a] * sq[0][a][q];
+            row[q] += w * sum;
           }
+        }
+      }
     });
     std::vector<double> d(free_.size());
     for (std::size_t i = 0; i < d.size(); ++i) d[i] = anchor_ + out_[free_[i]];
@@ -173,9 +197,7 @@ class FitProblem {
   const std::vector<std::size_t>& free_indices() const { return free_; }
 
  private:
-  int column_of(const SampleBasis& b) const {
-    return b.first[2] / n_ * columns_y_ + b.first[1] / n_;
-  }
+  int column_of(const Index3& first) const { return first[2] / n_ * columns_y_ + first[1] / n_; }
 
   // Runs add(sample) for every sample, adding into shared arrays without locks and in the same
   // order every time (results do not depend on the threads): a sample's block spans at most 2
@@ -230,7 +252,7 @@ class FitProblem {
   mutable std::vector<double> in_, out_;  // whole-grid images (see apply)
   std::vector<std::size_t> free_;
   std::vector<KnotVector> knots_;
-  std::vector<SampleBasis> basis_;
+  std::unique_ptr<SampleBasis[]> basis_;  // in samples_' order
   int columns_y_ = 1;
   std::vector<std::size_t> column_start_;  // first sample of each scatter() column
 };
