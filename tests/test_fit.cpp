@@ -228,6 +228,29 @@ TEST(MeshFit, MeshedEllipsoidGivesItsRidgesAndUmbilics) {
   }
 }
 
+// Tracing skips seeds below half the confidence filter (tracing.hpp): what is shown must be what
+// filtering everything traced shows. A jittered mesh, so that much of what is traced is weak.
+TEST(MeshFit, SeedsBelowHalfTheFilterHideNothingItShows) {
+  TriangleMesh mesh = test::meshed_ellipsoid(3, 2, 1, 50);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g(0, 1);
+  const double h = 6.0 / 50;
+  for (float& x : mesh.xyz) x += static_cast<float>(0.2 * h * g(rng));
+  LoadedSource src;
+  const ExtractionResult all = extract_mesh(mesh, &src, 0.0);
+  ExtractionResult filtered = all;
+  std::erase_if(filtered.ridges, [](const Ridge& x) { return x.confidence < 0.5; });
+  const ExtractionResult shown = extract_mesh(mesh, nullptr, 0.5);
+  const std::size_t weak = all.ridges.size() - filtered.ridges.size();
+  EXPECT_GE(weak, 10u) << "half the traced ridges are weak here (17 of 34)";
+  EXPECT_GT(shown.stats.seeds_below_confidence, 0);
+  EXPECT_EQ(all.stats.seeds_below_confidence, 0) << "nothing skipped with everything kept";
+  const test::RidgeAgreement a =
+      test::agreement(filtered, shown, 0.005 * test::EllipsoidRidges(3, 2, 1).diagonal());
+  for (int k = 0; k < 2; ++k)
+    for (int d = 0; d < 2; ++d) EXPECT_GE(a.share[k][d], 0.98) << (k ? "min" : "max") << ", " << d;
+}
+
 // The same turned and moved: the field is fitted in the mesh's own frame (fit/mesh_frame.hpp),
 // so the ridges turn with it. (On a grid fixed in the world the rotated mesh gave 8-29 ridges,
 // and 20-43 % of its min ridges on the true ones.)

@@ -22,6 +22,12 @@ double ConfidenceModel::phi_slope_noise() const {
   return slope_noise > 0 ? slope_noise : third_derivative_noise() / (0.5 * feature_scale);
 }
 
+double ConfidenceModel::point_confidence(double phi_slope, double separation) const {
+  if (exact()) return 1;
+  return confidence_of(phi_slope / phi_slope_noise()) *
+         confidence_of(std::abs(separation) / curvature_noise());
+}
+
 ConfidenceModel confidence_model(const ExtractionOptions& o) {
   return {o.noise, o.feature_scale, o.slope_noise, o.sample_spacing};
 }
@@ -32,8 +38,6 @@ double confidence_of(double z) {
 
 void assess_ridges(std::vector<Ridge>& ridges, const ConfidenceModel& model) {
   const bool exact = model.exact();
-  const double sigma_k = exact ? 0.0 : model.curvature_noise();
-  const double slope_sigma = exact ? 0.0 : model.phi_slope_noise();
   for (Ridge& r : ridges) {
     const std::size_t n = r.points.size();
     r.confidence = 1;
@@ -43,8 +47,7 @@ void assess_ridges(std::vector<Ridge>& ridges, const ConfidenceModel& model) {
     for (std::size_t i = 0; i < n; ++i) {
       std::size_t j = i;
       if (r.phi_slope[i] == 0 && n > 1) j = i + 1 < n ? i + 1 : i - 1;
-      r.point_confidence[i] = confidence_of(r.phi_slope[j] / slope_sigma) *
-                              confidence_of(std::abs(r.k1[j] - r.k2[j]) / sigma_k);
+      r.point_confidence[i] = model.point_confidence(r.phi_slope[j], r.k1[j] - r.k2[j]);
     }
     double sum = 0, length = 0;
     for (std::size_t i = 0; i + 1 < n; ++i) {

@@ -162,11 +162,17 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   timer.stage("umbilics");
 
   control.report("tracing", kTracingStart);
+  plan.tracing.confidence = model;
+  // Half the filter: a ridge shown is above it on average, so it has points above half of it,
+  // and seeds there (camel: tracing 2.16 -> 1.38 s, 99.4-100 % of the ridge length the same; at
+  // 0.8 of the filter 99.2 %, 1.29 s).
+  plan.tracing.skip_seeds_below = 0.5 * options.min_confidence;
   TracingResult traced = trace_ridges(surface, seeds, umbilics, plan.tracing,
                                       control.part(kTracingStart, kTracingEnd));
   stats.seeds["critical-point"] = traced.critical_points;
   stats.seeds["crossing"] = traced.crossings;
   stats.seeds_dropped = traced.dropped;
+  stats.seeds_below_confidence = traced.skipped;
   timer.stage("tracing");
 
   control.report("classification", kTracingEnd);

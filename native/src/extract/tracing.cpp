@@ -16,7 +16,7 @@ TracingResult trace_ridges(const Surface& s, const SeedSet& seeds,
   const std::vector<UmbilicRaySeed>& rays = umbilics.rays;
   const double max_step = o.trace.max_step, umbilic_radius = o.trace.umbilic_radius;
   const UmbilicSet umbilic_set(umbilics.umbilics, umbilic_radius);
-  long long dropped[2] = {0, 0}, critical[2] = {0, 0}, crossing[2] = {0, 0};
+  long long dropped[2] = {0, 0}, critical[2] = {0, 0}, crossing[2] = {0, 0}, skipped[2] = {0, 0};
   // Progress counts seeds taken, over all curvatures traced.
   std::size_t seeds_total = 0;
   for (int c = 0; c < 2; ++c)
@@ -43,6 +43,13 @@ TracingResult trace_ridges(const Surface& s, const SeedSet& seeds,
       return near;
     };
     auto on_traced = [&](Vec3 p) { return index.distance(p, drop_radius) < drop_radius; };
+    auto stands_out = [&](const RidgeJet& j) {
+      if (o.skip_seeds_below <= 0 ||
+          o.confidence.point_confidence(norm(j.grad_phi), j.separation()) >= o.skip_seeds_below)
+        return true;
+      ++skipped[c];
+      return false;
+    };
     auto keep = [&](Ridge&& r) {
       index.add_polyline(r.points, static_cast<int>(traced.size()));
       traced.push_back(std::move(r));
@@ -65,7 +72,7 @@ TracingResult trace_ridges(const Surface& s, const SeedSet& seeds,
         ++dropped[c];
         continue;
       }
-      keep(tracer.trace(*r, r->t));
+      if (stands_out(*r)) keep(tracer.trace(*r, r->t));
     }
     for (const CrossingSeed& cs : seeds.crossings) {
       if (cs.curvature != curvature) continue;
@@ -85,7 +92,7 @@ TracingResult trace_ridges(const Surface& s, const SeedSet& seeds,
         ++dropped[c];
         continue;
       }
-      keep(tracer.trace(*r, r->t));
+      if (stands_out(*r)) keep(tracer.trace(*r, r->t));
     }
   };
   tbb::task_group group;
@@ -95,6 +102,7 @@ TracingResult trace_ridges(const Surface& s, const SeedSet& seeds,
   out.dropped = dropped[0] + dropped[1];
   out.critical_points = critical[0] + critical[1];
   out.crossings = crossing[0] + crossing[1];
+  out.skipped = skipped[0] + skipped[1];
   return out;
 }
 

@@ -65,7 +65,9 @@ Json result_to_json(const ExtractionResult& result, const Json& source, const Js
       {"zero_gradient_samples", s.zero_gradient_samples},
       {"umbilic_like_samples", s.umbilic_like_samples},
       {"below_confidence",
-       {{"ridges", s.ridges_below_confidence}, {"umbilics", s.umbilics_below_confidence}}},
+       {{"ridges", s.ridges_below_confidence},
+        {"umbilics", s.umbilics_below_confidence},
+        {"seeds", s.seeds_below_confidence}}},
       {"non_generic", s.non_generic},
       {"notes", s.notes}};
   return doc;

@@ -45,6 +45,8 @@ struct ConfidenceModel {
   double curvature_noise() const;
   // Of |grad_S phi|: slope_noise, else sigma over half a feature.
   double phi_slope_noise() const;
+  // A ridge point's: that of |grad_S phi| times that of |k1 - k2|; 1 for an exact surface.
+  double point_confidence(double phi_slope, double separation) const;
 };
 
 // The model of a run's options (noise, feature_scale, slope_noise, sample_spacing).

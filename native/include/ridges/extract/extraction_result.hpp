@@ -60,6 +60,7 @@ struct ExtractionStats {
   long long surface_samples = 0;
   long long ridges_below_confidence = 0;  // dropped by ExtractionOptions::min_confidence
   long long umbilics_below_confidence = 0;
+  long long seeds_below_confidence = 0;  // started no ridge: below half of min_confidence
   bool non_generic = false;  // umbilic or ridge-everywhere regions dominate (spheres, tori)
   std::vector<std::string> notes;
 };
