@@ -11,6 +11,7 @@
 #include "ridges/extract/extract_ridges.hpp"
 #include "ridges/field/dense_grid.hpp"
 #include "ridges/fit/mesh_measures.hpp"
+#include "ridges/fit/point_samples.hpp"
 #include "ridges/fit/spline_fit.hpp"
 #include "ridges/readers/mesh_source.hpp"
 #include "ridges/run/extraction_run.hpp"
@@ -299,6 +300,42 @@ TEST(MeshFit, MeshedSphereHasNoRidgesAndSaysSo) {
   EXPECT_NE(r.stats.notes.front().find("sphere"), std::string::npos) << r.stats.notes.front();
 }
 
+// The samples a point cloud's quadric patches add between its points lie on the surface the
+// points sample, with its normals: a sphere of radius 2 from 4,000 evenly spread points.
+TEST(PointFit, PatchSamplesLieOnTheSurfaceWithItsNormals) {
+  const int n = 4000;
+  const double radius = 2;
+  std::vector<Vec3> points(n);
+  for (int i = 0; i < n; ++i) {
+    const double z = 1 - (2 * i + 1.0) / n, r = std::sqrt(1 - z * z);
+    const double a = i * std::numbers::pi * (3 - std::sqrt(5.0));
+    points[i] = radius * Vec3{r * std::cos(a), r * std::sin(a), z};
+  }
+  const double spacing = radius * std::sqrt(4 * std::numbers::pi / n);  // about
+  const PointSamples plain = sample_points(points, 2.5 * spacing);
+  const PointSamples patched = sample_points(points, 2.5 * spacing, {}, 0.5 * spacing);
+  ASSERT_EQ(plain.samples.size(), static_cast<std::size_t>(n));
+  ASSERT_EQ(patched.samples.size(), 7 * plain.samples.size());
+  double weight[2] = {0, 0}, off = 0, turn = 0, ring = 0;
+  for (const FitSample& s : plain.samples) weight[0] += s.weight;
+  for (std::size_t i = 0; i < patched.samples.size(); ++i) {
+    const FitSample& s = patched.samples[i];
+    weight[1] += s.weight;
+    off = std::max(off, std::abs(norm(s.position) - radius));
+    turn =
+        std::max(turn, std::acos(std::min(1.0, std::abs(dot(s.normal, normalized(s.position))))));
+    if (i % 7)
+      ring = std::max(
+          ring, std::abs(norm(s.position - patched.samples[i - i % 7].position) - 0.5 * spacing));
+  }
+  EXPECT_NEAR(weight[1], weight[0], 1e-9 * weight[0]) << "the points' weight is shared, not added";
+  // A quadric through a sphere's points, half a spacing (0.03) from the point. Measured: 1.5e-5
+  // off the sphere, normals within 1.7e-4 rad, the ring within 2e-5 of its radius.
+  EXPECT_LT(off, 1e-4 * radius);
+  EXPECT_LT(turn, 1e-3) << "the plane's normals alone tilted by up to 0.013";
+  EXPECT_LT(ring, 0.01 * spacing) << "the ring lies half a spacing around its point";
+}
+
 // The meshed ellipsoid's vertices alone, as a scanner's point cloud (no normals, no faces), in
 // a random frame: with --scale, the fitted field of the points (PCA normals, a solid from the
 // union of spheres as start) gives the closed-form max ridges and umbilics; it measures the
@@ -334,9 +371,10 @@ TEST(PointFit, PointCloudOfTheEllipsoidGivesItsRidges) {
       "against the unrotated cloud max %.3f %.3f, min %.3f %.3f\n",
       m.ridges, m.length_on[0], m.covered[0], m.length_on[1], ag.share[0][0], ag.share[0][1],
       ag.share[1][0], ag.share[1][1]);
-  // Measured 8 ridges, 0.87 on, 0.99 covered; max ridges 0.98 / 0.87 of the unrotated cloud's
+  // Measured 9 ridges, 0.87 on, 0.98 covered; max ridges 0.98 / 0.87 of the unrotated cloud's
   // (on a grid fixed in the world: 17 ridges, 0.78 on, 0.87 / 0.77). The sparse cloud's weak
-  // min ridges still move (0.54 / 0.45).
+  // min ridges still move (0.76 / 0.76; 0.73 on the truth; without the quadric patch samples
+  // 0.71 / 0.70 and 0.69).
   EXPECT_LE(m.ridges, 12u);
   EXPECT_GE(m.length_on[0], 0.8);
   EXPECT_GE(m.covered[0], 0.95);

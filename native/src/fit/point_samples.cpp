@@ -16,14 +16,16 @@ namespace {
 
 // Fewer neighbours than this give no sample: a plane and a quadric need some redundancy.
 constexpr int kMinNeighbours = 10;
+constexpr int kPatchSamples = 6;
 
 }  // namespace
 
 PointSamples sample_points(const std::vector<Vec3>& points, double radius,
-                           const RunControl& control) {
+                           const RunControl& control, double patch_radius) {
   PointGrid grid(radius);
   for (std::size_t i = 0; i < points.size(); ++i) grid.add(points[i], static_cast<int>(i));
-  std::vector<FitSample> samples(points.size());
+  const int per_point = 1 + (patch_radius > 0 ? kPatchSamples : 0);
+  std::vector<FitSample> samples(points.size() * per_point);
   std::vector<double> residual(points.size(), -1), curvature(points.size(), 0);
   std::vector<std::uint8_t> kept(points.size(), 0);
   tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t i) {
@@ -67,15 +69,32 @@ PointSamples sample_points(const std::vector<Vec3>& points, double radius,
     residual[i] = std::sqrt(rss / static_cast<double>(near.size() - 6));
     curvature[i] = std::abs(c(0) + c(2)) / (radius * radius);  // w = k u^2 / 2 per direction
     // The area a point stands for: the disc of the neighbourhood shared by its points.
-    samples[i] = {p, Vec3{n(0), n(1), n(2)},
-                  std::numbers::pi * radius * radius / static_cast<double>(near.size())};
+    const double area = std::numbers::pi * radius * radius / static_cast<double>(near.size());
+    const Vec3 normal{n(0), n(1), n(2)}, u_axis{e1(0), e1(1), e1(2)}, v_axis{e2(0), e2(1), e2(2)};
+    // The quadric's normal, not the plane's: on a sphere's evenly spread points the plane of a
+    // neighbourhood tilts by up to 0.013 rad, the quadric's by 2e-4 (PointFit test).
+    const Vec3 at_point = normalized(normal - (c(3) / radius) * u_axis - (c(4) / radius) * v_axis);
+    samples[i * per_point] = {p, at_point, area / per_point};
+    // The quadric's points on a ring around the point, with its normals: samples between the
+    // points, where the fit had none (its penalty acts only at samples).
+    for (int k = 1; k < per_point; ++k) {
+      const double angle = 2 * std::numbers::pi * (k - 1) / kPatchSamples;
+      const double u = patch_radius / radius * std::cos(angle),
+                   v = patch_radius / radius * std::sin(angle);
+      const double w = c(0) * u * u + c(1) * u * v + c(2) * v * v + c(3) * u + c(4) * v + c(5);
+      const double wu = (2 * c(0) * u + c(1) * v + c(3)) / radius,
+                   wv = (c(1) * u + 2 * c(2) * v + c(4)) / radius;
+      const Vec3 q = p + (radius * u) * u_axis + (radius * v) * v_axis + w * normal;
+      samples[i * per_point + k] = {q, normalized(normal - wu * u_axis - wv * v_axis),
+                                    area / per_point};
+    }
     kept[i] = 1;
   });
   PointSamples out;
   std::vector<double> residuals, curvatures;
   for (std::size_t i = 0; i < points.size(); ++i)
     if (kept[i]) {
-      out.samples.push_back(samples[i]);
+      for (int k = 0; k < per_point; ++k) out.samples.push_back(samples[i * per_point + k]);
       residuals.push_back(residual[i]);
       curvatures.push_back(curvature[i]);
     }

@@ -22,6 +22,8 @@ namespace ridges {
 
 namespace {
 
+constexpr double kPatchShare = 0.5;  // of the point spacing: the ring of patch samples
+
 struct ParticleList {
   using PosType = openvdb::Vec3R;
   std::vector<openvdb::Vec3R> p;
@@ -165,7 +167,11 @@ LoadedSource points_to_surface(const std::vector<Vec3>& pts, const SourceSpec& s
   const double spacing = cloud.spacing;
   const double size = model_size(pts);
 
-  PointSamples samples = sample_points(pts, 2.5 * spacing, control.part(0, 0.1));
+  // With samples of each point's quadric half a spacing around it: between the points the fit
+  // had none, and its penalty acts only at samples (the kitten at --scale 0.05: 1,121 ridges
+  // without them, 174 with).
+  PointSamples samples =
+      sample_points(pts, 2.5 * spacing, control.part(0, 0.1), kPatchShare * spacing);
   if (samples.samples.size() < 4)
     throw Error("the point cloud is too sparse: fewer than 4 points have 10 neighbours within " +
                 std::to_string(2.5 * spacing));

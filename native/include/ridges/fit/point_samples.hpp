@@ -17,9 +17,10 @@ struct PointSamples {
   double typical_curvature = 0;  // median |mean curvature| of the quadrics
 };
 
-// Neighbours are the points within `radius` (a few point spacings). Throws ridges::Cancelled
-// through `control`.
+// Neighbours are the points within `radius` (a few point spacings). With `patch_radius` > 0
+// each point also gives six samples of its quadric on a ring of that radius around it (their
+// normals the quadric's), sharing its weight. Throws ridges::Cancelled through `control`.
 PointSamples sample_points(const std::vector<Vec3>& points, double radius,
-                           const RunControl& control = {});
+                           const RunControl& control = {}, double patch_radius = 0);
 
 }  // namespace ridges
