@@ -300,6 +300,47 @@ TEST(MeshFit, MeshedSphereHasNoRidgesAndSaysSo) {
   EXPECT_NE(r.stats.notes.front().find("sphere"), std::string::npos) << r.stats.notes.front();
 }
 
+// Clouds at the defaults (no --scale): the fitted field at the scale the cloud's spacing and
+// noise give, as for a mesh. The ellipsoid cloud of the test above gets its ridges (measured:
+// L 1.50, 7 ridges, 0.99 of the max ridges on the truth, 0.99 covered, the 4 umbilics); the
+// points of a sphere give no ridges and say so (16,373 ridges before points had a noise floor);
+// half a sphere encloses nothing and gets the distance field of spheres, with a notice.
+TEST(PointFit, DefaultsFollowTheCloud) {
+  const LoadedSource src = points_to_surface(vertices_of(test::meshed_ellipsoid(3, 2, 1, 50)), {});
+  EXPECT_EQ(src.kind, "points");
+  EXPECT_GT(src.feature_scale, 0);
+  ExtractionOptions o;
+  o.min_confidence = 0.5;
+  ExtractionResult r = extract_ridges(src.surface, options_for_source(o, src));
+  to_world(r, nullptr, src.world_from_field, std::nullopt);
+  const test::EllipsoidMatch m = test::EllipsoidRidges(3, 2, 1).match(r);
+  EXPECT_LE(m.ridges, 12u);
+  EXPECT_GE(m.length_on[0], 0.9);
+  EXPECT_GE(m.covered[0], 0.95);
+  EXPECT_EQ(m.umbilics_near, 4u);
+  EXPECT_EQ(m.umbilics_spurious, 0u);
+
+  const auto fibonacci = [](int n, bool half) {
+    std::vector<Vec3> points(n);
+    for (int i = 0; i < n; ++i) {
+      const double z = half ? 1 - (i + 0.5) / n : 1 - (2 * i + 1.0) / n, rho = std::sqrt(1 - z * z);
+      const double a = i * std::numbers::pi * (3 - std::sqrt(5.0));
+      points[i] = {rho * std::cos(a), rho * std::sin(a), z};
+    }
+    return points;
+  };
+  const LoadedSource sphere = points_to_surface(fibonacci(3000, false), {});
+  const ExtractionResult none = extract_ridges(sphere.surface, options_for_source(o, sphere));
+  EXPECT_EQ(none.ridges.size(), 0u);
+  ASSERT_FALSE(none.stats.notes.empty());
+  EXPECT_NE(none.stats.notes[0].find("(a sphere)"), std::string::npos) << none.stats.notes[0];
+
+  const LoadedSource half = points_to_surface(fibonacci(3000, true), {});
+  bool said = false;
+  for (const std::string& n : half.notices) said |= n.find("encloses nothing") != std::string::npos;
+  EXPECT_TRUE(said);
+}
+
 // The samples a point cloud's quadric patches add between its points lie on the surface the
 // points sample, with its normals: a sphere of radius 2 from 4,000 evenly spread points.
 TEST(PointFit, PatchSamplesLieOnTheSurfaceWithItsNormals) {
@@ -348,7 +389,7 @@ TEST(PointFit, PointCloudOfTheEllipsoidGivesItsRidges) {
   const TriangleMesh mesh = test::meshed_ellipsoid(3, 2, 1, 50, R, t);
   const std::vector<Vec3> points = vertices_of(mesh);
   SourceSpec spec;
-  spec.scale = 1.5;  // the fit is used for a given scale only (points_field.cpp)
+  spec.scale = 1.5;  // as the mesh's default (PointFit.DefaultsFollowTheCloud: the cloud's own)
   const LoadedSource src = points_to_surface(points, spec);
   LoadedSource from_mesh;
   extract_mesh(mesh, &from_mesh);

@@ -42,6 +42,8 @@ CASES = {
              ["{data}/meshes/moai.off", "--view", "20", "10"], True),
     "screwdriver": ("Screwdriver mesh, defaults (paper Fig. 9)",
                     ["{data}/meshes/screwdriver.off"], True),
+    "kitten": ("Kitten point cloud (5,210 points, no faces), defaults: the fitted field at the "
+               "cloud's own feature scale keeps the ears", ["{data}/points/kitten.xyz"], True),
 }
 
 

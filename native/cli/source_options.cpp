@@ -27,14 +27,16 @@ void SourceOptions::add_to(CLI::App& command) {
                      "units. Closed meshes: default from the mesh, at least 3 median edge "
                      "lengths, more where its vertices are noisy. NRRD, NIfTI and raw volumes: "
                      "default as given; a larger scale smooths the voxels first (Gaussian, "
-                     "per-axis spacing honoured). Point clouds: a given scale fits a field to "
-                     "them (default: the distance field of spheres)");
+                     "per-axis spacing honoured). Closed point clouds: as meshes, from the "
+                     "point spacing (open ones, and with --smoothing or --resolution: the "
+                     "distance field of spheres)");
   command.add_option("--resolution", resolution,
                      "Advanced: knots along a mesh's longest side (default: three per feature "
                      "scale; 128 voxels for point clouds and for open meshes wound both ways)");
   command.add_option("--smoothing", smoothing,
-                     "Point clouds and open meshes wound both ways: Gaussian passes (one voxel) "
-                     "on the distance field (default 1 for meshes, 2 for point clouds; 0: none)");
+                     "Open meshes wound both ways, and point clouds as the distance field of "
+                     "spheres (asks for it): Gaussian passes (one voxel) on the distance field "
+                     "(default 1 for meshes, 2 for point clouds; 0: none)");
   command.add_option("--max-memory", max_memory,
                      "Memory budget in GB: a source whose fields need more is refused before the "
                      "work, with what to lower (default: 80 % of this machine's memory)");

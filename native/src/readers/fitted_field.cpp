@@ -150,6 +150,34 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
   return out;
 }
 
+FittedField fit_halving(
+    MeshScales& scales, const MeshScales& finest, const SourceSpec& spec, double size, double noise,
+    const RunControl& control,
+    const std::function<FittedField(const MeshScales&, const RunControl&,
+                                    std::function<bool(const SplineFitReport&)>)>& fit_at) {
+  const auto strays = [noise](const SplineFitReport& r, double margin = 1) {
+    return r.lost_share > margin * kLostShare ||
+           r.rms_offset > margin * kDetailRatio * std::max(noise, 1e-300);
+  };
+  const auto may_halve = [&](const MeshScales& s) {
+    return spec.scale <= 0 && spec.resolution <= 0 && finest.feature < s.feature;
+  };
+  const auto give_up = [&](const MeshScales& s) -> std::function<bool(const SplineFitReport&)> {
+    if (!may_halve(s)) return {};
+    return [strays](const SplineFitReport& r) { return strays(r, 2); };
+  };
+  FittedField fit = fit_at(scales, control.part(0, 0.5), give_up(scales));
+  for (double part = 0.5; may_halve(scales) && (fit.report.gave_up || strays(fit.report));) {
+    // Half the scale each time, down to a few spacings (each fit costs about 4x the last).
+    scales.feature = std::max(0.5 * scales.feature, finest.feature);
+    scales.voxel = knot_spacing(scales.feature, size);
+    const double next = part + 0.5 * (1 - part);
+    fit = fit_at(scales, control.part(part, next), give_up(scales));
+    part = next;
+  }
+  return fit;
+}
+
 std::string notice_number(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3g", v);

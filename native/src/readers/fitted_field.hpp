@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "mesh_grids.hpp"
 #include "ridges/fit/spline_fit.hpp"
 #include "ridges/fit/winding_number.hpp"
 #include "ridges/readers/load_source.hpp"
@@ -33,6 +34,19 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
                           double feature_scale, int degree, const RunControl& control,
                           const WindingNumber* winding = nullptr,
                           std::function<bool(const SplineFitReport&)> give_up = {});
+
+// A fit `fit_at(scales, control, give_up)` at `scales`, then, while it strays and the scale is
+// the default (no --scale, no --resolution) and above `finest`, at half the feature scale: it
+// strays when it lost parts (thin legs, fingers, ears: more than kLostShare of the samples'
+// weight far from it) or detail (rms offset above kDetailRatio times `noise`). A fit that will
+// be retried gives up early when it strays by twice that (SplineFitOptions::give_up; after a few
+// iterations the offsets are within a few % of the converged ones). `scales` ends as the last
+// fit's; `size` is the model's (mesh_grids.hpp).
+FittedField fit_halving(
+    MeshScales& scales, const MeshScales& finest, const SourceSpec& spec, double size, double noise,
+    const RunControl& control,
+    const std::function<FittedField(const MeshScales&, const RunControl&,
+                                    std::function<bool(const SplineFitReport&)>)>& fit_at);
 
 // Three significant digits, as notices print their figures.
 std::string notice_number(double v);

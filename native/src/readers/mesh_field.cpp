@@ -153,26 +153,31 @@ double noise_feature_scale(double noise, double kappa) {
   return 2 * std::numbers::pi * std::cbrt(0.5 * noise / (kNoiseShare * kappa * kappa));
 }
 
-MeshScales mesh_scales(const SourceSpec& spec, double size, double longest, const MeshMeasures& m) {
+MeshScales sampled_scales(const SourceSpec& spec, double size, double longest, double spacing,
+                          double noise, double kappa) {
   MeshScales s;
-  // The smallest feature that stands out of the mesh's noise: where noise of the measured
-  // amplitude, smoothed at L, puts less than kNoiseShare of a typical third derivative
-  // (curvature^2) into phi (the confidence model of confidence.hpp, inverted). Clean meshes
-  // get a few edges (clamped_feature bounds it).
+  // The smallest feature that stands out of the noise: where noise of the measured amplitude,
+  // smoothed at L, puts less than kNoiseShare of a typical third derivative (curvature^2) into
+  // phi (the confidence model of confidence.hpp, inverted). Clean samplings get a few spacings
+  // (clamped_feature bounds it).
   const double noise_scale =
-      std::min(noise_feature_scale(mesh_noise(m, size), m.typical_curvature()),
-               kMaxEdgesPerFeature * m.median_edge);
+      std::min(noise_feature_scale(noise, kappa), kMaxEdgesPerFeature * spacing);
   s.feature = spec.scale > 0
                   ? spec.scale
-                  : clamped_feature(std::max(kEdgesPerFeature * m.median_edge, noise_scale), size);
+                  : clamped_feature(std::max(kEdgesPerFeature * spacing, noise_scale), size);
   // --resolution counts voxels along the longest side, as for every grid the tool makes.
   s.voxel = spec.resolution > 0 ? longest / spec.resolution : knot_spacing(s.feature, size);
   return s;
 }
 
-MeshScales finest_scales(double size, const MeshMeasures& m) {
+MeshScales mesh_scales(const SourceSpec& spec, double size, double longest, const MeshMeasures& m) {
+  return sampled_scales(spec, size, longest, m.median_edge, mesh_noise(m, size),
+                        m.typical_curvature());
+}
+
+MeshScales finest_scales(double size, double spacing) {
   MeshScales s;
-  s.feature = clamped_feature(kEdgesPerFeature * m.median_edge, size);
+  s.feature = clamped_feature(kEdgesPerFeature * spacing, size);
   s.voxel = knot_spacing(s.feature, size);
   return s;
 }
@@ -361,37 +366,15 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
   const double size = model_size(vertices);
   const double noise = mesh_noise(measures, size);
 
-  // The exact distance's narrow band (signed by the winding number if open), refitted to the mesh
-  // (fitted_field.hpp). Where the
-  // noise-driven scale loses parts (thin legs, fingers) or detail (the fit strays from the mesh
-  // by more than its noise), the scale is halved, down to a few edges.
+  // The exact distance's narrow band (signed by the winding number if open), refitted to the
+  // mesh (fitted_field.hpp), at half the scale while it strays (thin legs, fingers).
   MeshScales scales = mesh_scales(spec, size, m.longest, measures);
-  const MeshScales finest = finest_scales(size, measures);
-  // A fit strays when it lost parts or detail; one that strays by twice as much after a few
-  // iterations gives up there (its offsets are then within a few % of the converged ones,
-  // SplineFit.GivesUpEarlyOnlyWhenItWouldStrayAtTheEnd), so only fits near the thresholds run on.
-  const auto strays = [noise](const SplineFitReport& r, double margin = 1) {
-    return r.lost_share > margin * kLostShare ||
-           r.rms_offset > margin * kDetailRatio * std::max(noise, 1e-300);
-  };
-  const auto may_halve = [&](const MeshScales& s) {
-    return spec.scale <= 0 && spec.resolution <= 0 && finest.feature < s.feature;
-  };
-  const auto give_up = [&](const MeshScales& s) -> std::function<bool(const SplineFitReport&)> {
-    if (!may_halve(s)) return {};
-    return [strays](const SplineFitReport& r) { return strays(r, 2); };
-  };
-  FittedField fit =
-      fit_mesh(m, vertices, triangles, scales, spec, control.part(0, 0.5), inside, give_up(scales));
-  for (double part = 0.5; may_halve(scales) && (fit.report.gave_up || strays(fit.report));) {
-    // Half the scale each time, down to a few edges (each fit costs about 4x the last).
-    scales.feature = std::max(0.5 * scales.feature, finest.feature);
-    scales.voxel = knot_spacing(scales.feature, size);
-    const double next = part + 0.5 * (1 - part);
-    fit = fit_mesh(m, vertices, triangles, scales, spec, control.part(part, next), inside,
-                   give_up(scales));
-    part = next;
-  }
+  const FittedField fit = fit_halving(
+      scales, finest_scales(size, measures.median_edge), spec, size, noise, control,
+      [&](const MeshScales& s, const RunControl& part,
+          std::function<bool(const SplineFitReport&)> give_up) {
+        return fit_mesh(m, vertices, triangles, s, spec, part, inside, std::move(give_up));
+      });
 
   LoadedSource out = fitted_source(fit, spec, SourceKind::Mesh, scales.feature, noise,
                                    "the mesh lies", "a smaller --scale keeps them");

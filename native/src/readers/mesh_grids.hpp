@@ -44,10 +44,15 @@ double knot_spacing(double feature, double size);
 struct MeshScales {
   double feature = 0, voxel = 0;
 };
+// For samples `spacing` apart (a mesh's median edge, a cloud's point spacing) with `noise` on a
+// surface of typical curvature `kappa`.
+MeshScales sampled_scales(const SourceSpec& spec, double size, double longest, double spacing,
+                          double noise, double kappa);
 MeshScales mesh_scales(const SourceSpec& spec, double size, double longest,
                        const MeshMeasures& measures);
-// The scale of a few edges (the floor of mesh_scales): what a fit that lost parts retries with.
-MeshScales finest_scales(double size, const MeshMeasures& measures);
+// The scale of a few spacings (the floor of sampled_scales): what a fit that lost parts retries
+// with.
+MeshScales finest_scales(double size, double spacing);
 // The measured noise, at most kMaxNoise of the model (a few-face polyhedron has corners).
 double mesh_noise(const MeshMeasures& measures, double size);
 

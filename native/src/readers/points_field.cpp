@@ -23,6 +23,10 @@ namespace ridges {
 namespace {
 
 constexpr double kPatchShare = 0.5;  // of the point spacing: the ring of patch samples
+// A closed cloud's solid is its shell and the cavity the shell encloses: more than this many
+// times the shell's own inside (3,000 points of a unit sphere: 1.43 at its first scale, where
+// the spheres are 0.36 wide; of a hemisphere: exactly 1).
+constexpr double kMinEnclosed = 1.02;
 
 struct ParticleList {
   using PosType = openvdb::Vec3R;
@@ -138,13 +142,21 @@ namespace {
 // A closed cloud as a solid (interior below 0): the union of spheres around its points is a
 // shell, and its enclosed cavity the inside; topologyToLevelSet turns shell and cavity into one
 // blocky distance, the fit's start and band. Its zero set lies about a sphere radius outside
-// the points; the band reaches past them.
+// the points; the band reaches past them. Null when the shell encloses (almost) nothing: an open
+// cloud (a scan of one side), whose "solid" would be the shell itself, a slab with the points in
+// its middle.
 openvdb::FloatGrid::Ptr solid_level_set(const std::vector<Vec3>& pts, double voxel, double radius,
                                         int half_width, const RunControl& control) {
   const openvdb::FloatGrid::Ptr shell =
       sphere_union(pts, voxel, radius, static_cast<float>(half_width), control);
   const openvdb::BoolGrid::Ptr solid = openvdb::tools::extractEnclosedRegion(*shell);
   control.check();
+  openvdb::Index64 inside_shell = 0;
+  for (auto v = shell->cbeginValueOn(); v; ++v)
+    if (*v < 0) ++inside_shell;
+  if (static_cast<double>(solid->activeVoxelCount()) <
+      kMinEnclosed * static_cast<double>(inside_shell))
+    return nullptr;
   openvdb::FloatGrid::Ptr out = openvdb::tools::topologyToLevelSet(*solid, half_width, 0);
   out->setTransform(shell->transform().copy());
   control.check();
@@ -155,12 +167,10 @@ openvdb::FloatGrid::Ptr solid_level_set(const std::vector<Vec3>& pts, double vox
 
 LoadedSource points_to_surface(const std::vector<Vec3>& pts, const SourceSpec& spec,
                                const RunControl& control) {
-  // The fitted field only for a given feature scale: at a few spacings the fit cannot follow
-  // what a sparse cloud has finer than that (the kitten's ears, 5,210 points, melt into a blob
-  // that the distance field of spheres still shows), and knots finer than the points leave it
-  // underdetermined (--scale 0.02: 218,231 ridges). A resolution or smoothing asks for the
-  // distance field too.
-  if (spec.scale <= 0 || spec.resolution > 0 || spec.smoothing >= 0)
+  // The fitted field, at the scale the cloud's spacing and noise give as for a mesh, halved
+  // while the fit loses parts (the kitten's ears) or detail. A resolution or smoothing asks for
+  // the distance field of spheres (as it did by default before session 11).
+  if (spec.resolution > 0 || spec.smoothing >= 0)
     return level_set_source(points_level_set(pts, spec, control), spec, SourceKind::Points);
   initialize_openvdb();
   const CheckedCloud cloud = check_cloud(pts);
@@ -183,21 +193,45 @@ LoadedSource points_to_surface(const std::vector<Vec3>& pts, const SourceSpec& s
     s.position = frame.apply_inverse(s.position);
     s.normal = frame.rotate_inverse(s.normal);
   }
-  const double feature = spec.scale;
-  const double voxel = knot_spacing(feature, size);
-  // Spheres close the gaps between points; OpenVDB skips spheres under 1.5 voxels.
-  const double radius = std::max(2.0 * spacing, 1.6 * voxel);
-  const int half_width = spec.degree + 3 + static_cast<int>(std::ceil(radius / voxel));
-  check_memory(narrow_band_bytes(cloud.shell_area(), voxel, 2.0 * half_width),
-               "point cloud: at this feature scale the distance field", "use a larger --scale");
-  const openvdb::FloatGrid::Ptr solid =
-      solid_level_set(local, voxel, radius, half_width, control.part(0.1, 0.3));
-  const FittedField fit =
-      fit_level_set(*solid, std::move(samples.samples), feature, spec.degree, control.part(0.3, 1));
+  // Points say nothing of the surface between them: it is known to about the sag of a
+  // quadric over a spacing, e^2 kappa / 32, as a mesh's Phong triangles are (mesh_measures.cpp).
+  // Without this floor exactly placed points (a sphere's) have no noise, and every wiggle the
+  // knot grid leaves stands out (3,000 points of a sphere: 16,373 ridges).
+  const double sag = spacing * spacing * samples.typical_curvature / 32;
+  const double noise = std::min(std::hypot(samples.noise, sag), kMaxNoise * size);
+  MeshScales scales =
+      sampled_scales(spec, size, cloud.longest, spacing, noise, samples.typical_curvature);
+  bool open = false;
+  const FittedField fit = fit_halving(
+      scales, finest_scales(size, spacing), spec, size, noise, control.part(0.1, 1),
+      [&](const MeshScales& s, const RunControl& part,
+          std::function<bool(const SplineFitReport&)> give_up) {
+        // Spheres close the gaps between points; OpenVDB skips spheres under 1.5 voxels.
+        const double radius = std::max(2.0 * spacing, 1.6 * s.voxel);
+        const int half_width = spec.degree + 3 + static_cast<int>(std::ceil(radius / s.voxel));
+        check_memory(narrow_band_bytes(cloud.shell_area(), s.voxel, 2.0 * half_width),
+                     "point cloud: at this feature scale the distance field",
+                     "use a larger --scale");
+        const openvdb::FloatGrid::Ptr solid =
+            open ? nullptr : solid_level_set(local, s.voxel, radius, half_width, part.part(0, 0.3));
+        if (!solid) {  // no fit: the loop ends and the distance field is used instead
+          open = true;
+          return FittedField{};
+        }
+        return fit_level_set(*solid, samples.samples, s.feature, spec.degree, part.part(0.3, 1),
+                             nullptr, std::move(give_up));
+      });
 
-  LoadedSource out = fitted_source(
-      fit, spec, SourceKind::Points, feature, std::min(samples.noise, kMaxNoise * size),
-      "the points lie", "or the cloud is open; without --scale: the distance field of spheres");
+  if (open) {
+    MeshGrid g = points_level_set(pts, spec, control);
+    g.notices.push_back(
+        "the point cloud encloses nothing (open, a scan of one side?): its field is the "
+        "distance of spheres around the points, a shell whose ridges lie on both sides");
+    return level_set_source(std::move(g), spec, SourceKind::Points);
+  }
+  LoadedSource out =
+      fitted_source(fit, spec, SourceKind::Points, scales.feature, noise, "the points lie",
+                    "or the cloud is open: --smoothing 2 gives the distance field of spheres");
   out.world_from_field = frame;
   out.sample_spacing = spacing;
   return out;
