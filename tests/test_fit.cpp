@@ -378,8 +378,8 @@ TEST(PointFit, PatchSamplesLieOnTheSurfaceWithItsNormals) {
 }
 
 // The meshed ellipsoid's vertices alone, as a scanner's point cloud (no normals, no faces), in
-// a random frame: with --scale, the fitted field of the points (PCA normals, a solid from the
-// union of spheres as start) gives the closed-form max ridges and umbilics; it measures the
+// a random frame: with --scale, the fitted field of the points (quadric normals, a solid from
+// the union of spheres as start) gives the closed-form max ridges and umbilics; it measures the
 // same noise as the mesh path does from the triangles. (The distance field of old had no surface at
 // all at its isovalue for this cloud.) Not yet as good as the mesh's fit: see README.
 TEST(PointFit, PointCloudOfTheEllipsoidGivesItsRidges) {

@@ -107,9 +107,9 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
   grid.degree = degree;
   const double count = static_cast<double>(dim.x()) * dim.y() * dim.z();
   // Per coefficient: value, free flag and the solver's two whole-grid images (25 bytes), and its
-  // six vectors on the free ones (about a third of the box here); per sample: a copy and its
-  // basis values, twice while they are sorted (spline_fit.cpp).
-  check_memory(count * 41.0 + samples.size() * 2300.0, "mesh: fitting the field",
+  // six vectors on the free ones (about a third of the box here); per sample: two copies (56
+  // bytes each), its basis values (about 1 KB, written once, spline_fit.cpp) and its order.
+  check_memory(count * 41.0 + samples.size() * 1300.0, "fitting the field to the samples",
                "use a larger --scale or a lower --resolution");
   grid.values.resize(static_cast<std::size_t>(count));
   grid.free.resize(grid.values.size());

@@ -142,21 +142,24 @@ namespace {
 // A closed cloud as a solid (interior below 0): the union of spheres around its points is a
 // shell, and its enclosed cavity the inside; topologyToLevelSet turns shell and cavity into one
 // blocky distance, the fit's start and band. Its zero set lies about a sphere radius outside
-// the points; the band reaches past them. Null when the shell encloses (almost) nothing: an open
-// cloud (a scan of one side), whose "solid" would be the shell itself, a slab with the points in
-// its middle.
+// the points; the band reaches past them. With `check_open`, null when the shell encloses
+// (almost) nothing: an open cloud (a scan of one side), whose "solid" would be the shell itself,
+// a slab with the points in its middle.
 openvdb::FloatGrid::Ptr solid_level_set(const std::vector<Vec3>& pts, double voxel, double radius,
-                                        int half_width, const RunControl& control) {
+                                        int half_width, bool check_open,
+                                        const RunControl& control) {
   const openvdb::FloatGrid::Ptr shell =
       sphere_union(pts, voxel, radius, static_cast<float>(half_width), control);
   const openvdb::BoolGrid::Ptr solid = openvdb::tools::extractEnclosedRegion(*shell);
   control.check();
-  openvdb::Index64 inside_shell = 0;
-  for (auto v = shell->cbeginValueOn(); v; ++v)
-    if (*v < 0) ++inside_shell;
-  if (static_cast<double>(solid->activeVoxelCount()) <
-      kMinEnclosed * static_cast<double>(inside_shell))
-    return nullptr;
+  if (check_open) {
+    openvdb::Index64 inside_shell = 0;
+    for (auto v = shell->cbeginValueOn(); v; ++v)
+      if (*v < 0) ++inside_shell;
+    if (static_cast<double>(solid->activeVoxelCount()) <
+        kMinEnclosed * static_cast<double>(inside_shell))
+      return nullptr;
+  }
   openvdb::FloatGrid::Ptr out = openvdb::tools::topologyToLevelSet(*solid, half_width, 0);
   out->setTransform(shell->transform().copy());
   control.check();
@@ -201,7 +204,7 @@ LoadedSource points_to_surface(const std::vector<Vec3>& pts, const SourceSpec& s
   const double noise = std::min(std::hypot(samples.noise, sag), kMaxNoise * size);
   MeshScales scales =
       sampled_scales(spec, size, cloud.longest, spacing, noise, samples.typical_curvature);
-  bool open = false;
+  bool open = false, first = true;
   const FittedField fit = fit_halving(
       scales, finest_scales(size, spacing), spec, size, noise, control.part(0.1, 1),
       [&](const MeshScales& s, const RunControl& part,
@@ -212,9 +215,13 @@ LoadedSource points_to_surface(const std::vector<Vec3>& pts, const SourceSpec& s
         check_memory(narrow_band_bytes(cloud.shell_area(), s.voxel, 2.0 * half_width),
                      "point cloud: at this feature scale the distance field",
                      "use a larger --scale");
-        const openvdb::FloatGrid::Ptr solid =
-            open ? nullptr : solid_level_set(local, s.voxel, radius, half_width, part.part(0, 0.3));
-        if (!solid) {  // no fit: the loop ends and the distance field is used instead
+        // Open or closed is decided once, at the first (coarsest) scale: the finer scales' smaller
+        // spheres may open gaps of a closed cloud, and throwing its coarser fit away for the
+        // distance field of spheres then would be wrong.
+        const openvdb::FloatGrid::Ptr solid = solid_level_set(
+            local, s.voxel, radius, half_width, /*check_open=*/first, part.part(0, 0.3));
+        first = false;
+        if (!solid) {  // an empty fit ends the halving (it does not stray); the caller sees `open`
           open = true;
           return FittedField{};
         }
@@ -225,8 +232,9 @@ LoadedSource points_to_surface(const std::vector<Vec3>& pts, const SourceSpec& s
   if (open) {
     MeshGrid g = points_level_set(pts, spec, control);
     g.notices.push_back(
-        "the point cloud encloses nothing (open, a scan of one side?): its field is the "
-        "distance of spheres around the points, a shell whose ridges lie on both sides");
+        "the point cloud encloses nothing (open, a scan of one side, or thinner than twice the "
+        "spacing of its points?): its field is the distance of spheres around the points, a "
+        "shell whose ridges lie on both sides");
     return level_set_source(std::move(g), spec, SourceKind::Points);
   }
   LoadedSource out =
