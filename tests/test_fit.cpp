@@ -320,22 +320,13 @@ TEST(PointFit, DefaultsFollowTheCloud) {
   EXPECT_EQ(m.umbilics_near, 4u);
   EXPECT_EQ(m.umbilics_spurious, 0u);
 
-  const auto fibonacci = [](int n, bool half) {
-    std::vector<Vec3> points(n);
-    for (int i = 0; i < n; ++i) {
-      const double z = half ? 1 - (i + 0.5) / n : 1 - (2 * i + 1.0) / n, rho = std::sqrt(1 - z * z);
-      const double a = i * std::numbers::pi * (3 - std::sqrt(5.0));
-      points[i] = {rho * std::cos(a), rho * std::sin(a), z};
-    }
-    return points;
-  };
-  const LoadedSource sphere = points_to_surface(fibonacci(3000, false), {});
+  const LoadedSource sphere = points_to_surface(test::fibonacci_sphere(3000), {});
   const ExtractionResult none = extract_ridges(sphere.surface, options_for_source(o, sphere));
   EXPECT_EQ(none.ridges.size(), 0u);
   ASSERT_FALSE(none.stats.notes.empty());
   EXPECT_NE(none.stats.notes[0].find("(a sphere)"), std::string::npos) << none.stats.notes[0];
 
-  const LoadedSource half = points_to_surface(fibonacci(3000, true), {});
+  const LoadedSource half = points_to_surface(test::fibonacci_sphere(3000, true), {});
   bool said = false;
   for (const std::string& n : half.notices) said |= n.find("encloses nothing") != std::string::npos;
   EXPECT_TRUE(said);
@@ -346,12 +337,8 @@ TEST(PointFit, DefaultsFollowTheCloud) {
 TEST(PointFit, PatchSamplesLieOnTheSurfaceWithItsNormals) {
   const int n = 4000;
   const double radius = 2;
-  std::vector<Vec3> points(n);
-  for (int i = 0; i < n; ++i) {
-    const double z = 1 - (2 * i + 1.0) / n, r = std::sqrt(1 - z * z);
-    const double a = i * std::numbers::pi * (3 - std::sqrt(5.0));
-    points[i] = radius * Vec3{r * std::cos(a), r * std::sin(a), z};
-  }
+  std::vector<Vec3> points = test::fibonacci_sphere(n);
+  for (Vec3& p : points) p = radius * p;
   const double spacing = radius * std::sqrt(4 * std::numbers::pi / n);  // about
   const PointSamples plain = sample_points(points, 2.5 * spacing);
   const PointSamples patched = sample_points(points, 2.5 * spacing, {}, 0.5 * spacing);

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <numbers>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "ridges/field/polynomial_field.hpp"
 #include "ridges/surface/monge_jet.hpp"
@@ -18,6 +20,17 @@ inline Surface polynomial_surface(const std::string& text, Box box, double iso =
                                   Interior interior = Interior::Below) {
   return Surface{std::make_shared<BSplineField>(make_polynomial_field(parse_polynomial(text), box)),
                  iso, interior};
+}
+
+// n points evenly spread over the unit sphere (a Fibonacci lattice), or over its upper half.
+inline std::vector<Vec3> fibonacci_sphere(int n, bool upper_half = false) {
+  std::vector<Vec3> points(n);
+  for (int i = 0; i < n; ++i) {
+    const double z = upper_half ? 1 - (i + 0.5) / n : 1 - (2 * i + 1.0) / n;
+    const double rho = std::sqrt(1 - z * z), a = i * std::numbers::pi * (3 - std::sqrt(5.0));
+    points[i] = {rho * std::cos(a), rho * std::sin(a), z};
+  }
+  return points;
 }
 
 inline Vec3 random_unit(std::mt19937_64& rng) {

@@ -61,32 +61,33 @@ PointSamples sample_points(const std::vector<Vec3>& points, double radius,
     const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> solve(A);
     if (solve.info() != Eigen::Success) return;
     const Eigen::Matrix<double, 6, 1> c = solve.solve(rhs);
+    const auto height = [&](double u, double v) {
+      return c(0) * u * u + c(1) * u * v + c(2) * v * v + c(3) * u + c(4) * v + c(5);
+    };
     double rss = 0;
-    for (const auto& [u, v, w] : local) {
-      const double fit = c(0) * u * u + c(1) * u * v + c(2) * v * v + c(3) * u + c(4) * v + c(5);
-      rss += (w - fit) * (w - fit);
-    }
+    for (const auto& [u, v, w] : local) rss += (w - height(u, v)) * (w - height(u, v));
     residual[i] = std::sqrt(rss / static_cast<double>(near.size() - 6));
     curvature[i] = std::abs(c(0) + c(2)) / (radius * radius);  // w = k u^2 / 2 per direction
     // The area a point stands for: the disc of the neighbourhood shared by its points.
     const double area = std::numbers::pi * radius * radius / static_cast<double>(near.size());
     const Vec3 normal{n(0), n(1), n(2)}, u_axis{e1(0), e1(1), e1(2)}, v_axis{e2(0), e2(1), e2(2)};
+    // The quadric's unit normal at (u, v) (u, v in units of `radius`, its height in lengths).
+    const auto normal_at = [&](double u, double v) {
+      const double wu = (2 * c(0) * u + c(1) * v + c(3)) / radius,
+                   wv = (c(1) * u + 2 * c(2) * v + c(4)) / radius;
+      return normalized(normal - wu * u_axis - wv * v_axis);
+    };
     // The quadric's normal, not the plane's: on a sphere's evenly spread points the plane of a
     // neighbourhood tilts by up to 0.013 rad, the quadric's by 2e-4 (PointFit test).
-    const Vec3 at_point = normalized(normal - (c(3) / radius) * u_axis - (c(4) / radius) * v_axis);
-    samples[i * per_point] = {p, at_point, area / per_point};
+    samples[i * per_point] = {p, normal_at(0, 0), area / per_point};
     // The quadric's points on a ring around the point, with its normals: samples between the
     // points, where the fit had none (its penalty acts only at samples).
     for (int k = 1; k < per_point; ++k) {
       const double angle = 2 * std::numbers::pi * (k - 1) / kPatchSamples;
       const double u = patch_radius / radius * std::cos(angle),
                    v = patch_radius / radius * std::sin(angle);
-      const double w = c(0) * u * u + c(1) * u * v + c(2) * v * v + c(3) * u + c(4) * v + c(5);
-      const double wu = (2 * c(0) * u + c(1) * v + c(3)) / radius,
-                   wv = (c(1) * u + 2 * c(2) * v + c(4)) / radius;
-      const Vec3 q = p + (radius * u) * u_axis + (radius * v) * v_axis + w * normal;
-      samples[i * per_point + k] = {q, normalized(normal - wu * u_axis - wv * v_axis),
-                                    area / per_point};
+      const Vec3 q = p + (radius * u) * u_axis + (radius * v) * v_axis + height(u, v) * normal;
+      samples[i * per_point + k] = {q, normal_at(u, v), area / per_point};
     }
     kept[i] = 1;
   });

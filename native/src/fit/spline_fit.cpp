@@ -67,11 +67,12 @@ class FitProblem {
     // once, in place and in parallel: a zeroed array and a sorted copy of it cost the camel's
     // last fit 0.7 s, more than its diagonal and a fifth of its iterations (page faults are
     // slow on virtual machines).
-    std::vector<Index3> first(samples.size());
+    std::vector<Index3> cell(samples.size()), first(samples.size());
     tbb::parallel_for(std::size_t(0), samples.size(), [&](std::size_t i) {
-      for (int a = 0; a < 3; ++a)
-        first[i][a] =
-            knots_[a].cell_span(knots_[a].find_cell(samples[i].position[a])) - grid.degree;
+      for (int a = 0; a < 3; ++a) {
+        cell[i][a] = knots_[a].find_cell(samples[i].position[a]);
+        first[i][a] = knots_[a].cell_span(cell[i][a]) - grid.degree;
+      }
     });
     columns_y_ = grid.size[1] / n_ + 1;
     const int columns = columns_y_ * (grid.size[2] / n_ + 1);
@@ -90,9 +91,7 @@ class FitProblem {
       SampleBasis& s = basis_[k];
       double tmp[(KnotVector::kMaxDerivative + 1) * kMaxN];
       for (int a = 0; a < 3; ++a) {
-        const KnotVector& kv = knots_[a];
-        const int cell = kv.find_cell(sample.position[a]);
-        kv.basis_derivatives(cell, sample.position[a], kOrders - 1, tmp);
+        knots_[a].basis_derivatives(cell[order[k]][a], sample.position[a], kOrders - 1, tmp);
         for (int r = 0; r < kOrders; ++r)
           for (int j = 0; j < n_; ++j) s.b[a][r][j] = tmp[r * n_ + j];
         if (a == 0)
