@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "ridges/error.hpp"
@@ -85,6 +86,27 @@ TEST(KnotVector, BasisValuesMatchTheCoxDeBoorRecursion) {
         EXPECT_NEAR(ders[j], cox_de_boor(kv.knots(), kv.cell_span(cell) - p + j, p, x), 1e-13);
     }
   }
+}
+
+TEST(KnotVector, UniformKnotsFindTheCellTheDefinitionGives) {
+  // find_cell guesses the cell of uniform knots; it must agree with the definition (the first
+  // cell whose right end exceeds u, the last beyond hi) on knots, next to them and outside.
+  std::mt19937_64 rng(11);
+  for (int p = 1; p <= kMaxDegree; ++p)
+    for (double lo : {0.0, -3.7, 1e5}) {
+      const KnotVector kv = KnotVector::uniform(p, p + 13, lo, lo + 2.9);
+      auto definition = [&](double u) {
+        for (int c = 0; c < kv.num_cells(); ++c)
+          if (u < kv.knots()[kv.cell_span(c) + 1]) return c;
+        return kv.num_cells() - 1;
+      };
+      std::vector<double> us;
+      std::uniform_real_distribution<double> any(lo - 1, lo + 4);
+      for (int i = 0; i < 200; ++i) us.push_back(any(rng));
+      for (double t : kv.knots())
+        for (double u : {t, std::nextafter(t, -1e300), std::nextafter(t, 1e300)}) us.push_back(u);
+      for (double u : us) EXPECT_EQ(kv.find_cell(u), definition(u)) << "degree " << p << " u " << u;
+    }
 }
 
 TEST(KnotVector, RejectsBadKnots) {
@@ -236,6 +258,54 @@ TEST(BSplineField, BezierCellsReproduceTheFieldAndBoundIt) {
       EXPECT_NEAR(v, exact, 1e-12);
       EXPECT_LE(bc.min, exact + 1e-14);
       EXPECT_GE(bc.max, exact - 1e-14);
+    }
+  }
+}
+
+// A store without a dense array: evaluation gathers blocks from it (as from a VDB tree).
+class GatheredCoefficients final : public CoefficientSource {
+ public:
+  explicit GatheredCoefficients(std::shared_ptr<const DenseCoefficients> d) : d_(std::move(d)) {}
+  Index3 size() const override { return d_->size(); }
+  void gather(Index3 first, Index3 count, double* out) const override {
+    d_->gather(first, count, out);
+  }
+
+ private:
+  std::shared_ptr<const DenseCoefficients> d_;
+};
+
+TEST(BSplineField, EveryOrderAndStoreGivesTheSameJet) {
+  // Evaluation reads dense coefficients in place, one code path per degree and highest order;
+  // a jet of lower order must be the order-4 jet cut off, and a gathered store the same field.
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const Index3 degree : {Index3{3, 3, 3}, Index3{4, 4, 4}, Index3{5, 5, 5}, Index3{5, 4, 3}}) {
+    const Index3 n{degree[0] + 7, degree[1] + 5, degree[2] + 6};
+    std::vector<double> c(static_cast<std::size_t>(n[0]) * n[1] * n[2]);
+    for (double& v : c) v = u(rng);
+    const auto dense = std::make_shared<DenseCoefficients>(n, c);
+    std::array<KnotVector, 3> knots = {KnotVector::uniform(degree[0], n[0], -1, 2),
+                                       KnotVector::uniform(degree[1], n[1], 0, 1),
+                                       KnotVector::uniform(degree[2], n[2], 5, 7)};
+    const BSplineField f(knots, dense);
+    const BSplineField g(knots, std::make_shared<GatheredCoefficients>(dense));
+    const Box box = f.domain();
+    for (int trial = 0; trial < 50; ++trial) {
+      Vec3 x;
+      for (int a = 0; a < 3; ++a) x[a] = box.lo[a] + 0.5 * (u(rng) + 1) * (box.hi[a] - box.lo[a]);
+      const FieldJet full = f.evaluate(x, 4);
+      const FieldJet gathered = g.evaluate(x, 4);
+      for (int i = 0; i < kJetSize; ++i)
+        EXPECT_NEAR(gathered.d[i], full.d[i], 1e-12 * (1 + std::abs(full.d[i])));
+      for (int mo = 0; mo < 4; ++mo) {
+        const FieldJet cut = f.evaluate(x, mo);
+        const int kept = (mo + 1) * (mo + 2) * (mo + 3) / 6;  // partials of order <= mo
+        for (int i = 0; i < kJetSize; ++i)
+          EXPECT_NEAR(cut.d[i], i < kept ? full.d[i] : 0.0, 1e-12 * (1 + std::abs(full.d[i])))
+              << "degree " << degree[0] << degree[1] << degree[2] << " order " << mo << " slot "
+              << i;
+      }
     }
   }
 }

@@ -68,6 +68,11 @@ KnotVector::KnotVector(int degree, std::vector<double> knots)
                   std::to_string(p) + " times");
   }
   build_cell_polynomials();
+  const double width = knots_[cell_spans_[0] + 1] - knots_[cell_spans_[0]];
+  bool uniform = true;
+  for (int s : cell_spans_)
+    uniform &= std::abs(knots_[s + 1] - knots_[s] - width) <= 1e-12 * std::abs(width);
+  if (uniform) uniform_inverse_width_ = 1 / width;
 }
 
 void KnotVector::build_cell_polynomials() {
@@ -127,29 +132,60 @@ KnotVector KnotVector::uniform(int degree, int num_coefficients, double lo, doub
 }
 
 int KnotVector::find_cell(double u) const {
+  const int last = num_cells() - 1;
+  if (uniform_inverse_width_ > 0) {
+    // A guess from the uniform width, moved by at most a cell where rounding put it off; the
+    // same cell as the search below (first cell whose right end exceeds u).
+    const double g = (u - lo()) * uniform_inverse_width_;
+    int c = g > 0 ? (g < last ? static_cast<int>(g) : last) : 0;  // NaN: 0
+    while (c > 0 && u < knots_[cell_spans_[c]]) --c;
+    while (c < last && u >= knots_[cell_spans_[c] + 1]) ++c;
+    return c;
+  }
   // First cell whose right end exceeds u.
   auto it = std::upper_bound(cell_spans_.begin(), cell_spans_.end(), u,
                              [this](double value, int s) { return value < knots_[s + 1]; });
-  if (it == cell_spans_.end()) return num_cells() - 1;
+  if (it == cell_spans_.end()) return last;
   return static_cast<int>(it - cell_spans_.begin());
 }
 
-void KnotVector::basis_derivatives(int cell, double u, int max_order, double* out) const {
-  const int p = degree_, n = p + 1;
+// One instantiation per basis size, so the loops have fixed bounds (evaluation calls this
+// three times per point; it was 13 % of a CT head's run with run-time bounds).
+template <int N>
+void KnotVector::basis_derivatives_n(int cell, double u, int max_order, double* out) const {
   const int s = cell_spans_[cell];
   const double t = (2.0 * u - knots_[s] - knots_[s + 1]) / (knots_[s + 1] - knots_[s]);
-  double powers[kMaxDegree + 1];
+  double powers[N];
   powers[0] = 1.0;
-  for (int m = 1; m <= p; ++m) powers[m] = powers[m - 1] * t;
+  for (int m = 1; m < N; ++m) powers[m] = powers[m - 1] * t;
   const double* poly =
-      cell_polynomials_.data() + static_cast<std::size_t>(cell) * (kMaxDerivative + 1) * n * n;
+      cell_polynomials_.data() + static_cast<std::size_t>(cell) * (kMaxDerivative + 1) * N * N;
   for (int k = 0; k <= max_order; ++k)
-    for (int j = 0; j < n; ++j) {
-      const double* coefficients = poly + (k * n + j) * n;
+    for (int j = 0; j < N; ++j) {
+      const double* coefficients = poly + (k * N + j) * N;
       double sum = 0;
-      for (int m = 0; m < n - k; ++m) sum += coefficients[m] * powers[m];
-      out[k * n + j] = sum;
+      for (int m = 0; m < N - k; ++m) sum += coefficients[m] * powers[m];
+      out[k * N + j] = sum;
     }
+}
+
+void KnotVector::basis_derivatives(int cell, double u, int max_order, double* out) const {
+  switch (degree_ + 1) {
+    case 2:
+      return basis_derivatives_n<2>(cell, u, max_order, out);
+    case 3:
+      return basis_derivatives_n<3>(cell, u, max_order, out);
+    case 4:
+      return basis_derivatives_n<4>(cell, u, max_order, out);
+    case 5:
+      return basis_derivatives_n<5>(cell, u, max_order, out);
+    case 6:
+      return basis_derivatives_n<6>(cell, u, max_order, out);
+    case 7:
+      return basis_derivatives_n<7>(cell, u, max_order, out);
+    default:
+      return basis_derivatives_n<kMaxDegree + 1>(cell, u, max_order, out);
+  }
 }
 
 std::vector<double> KnotVector::bezier_extraction(int span) const {

@@ -50,6 +50,7 @@ class BSplineField {
  private:
   std::array<KnotVector, 3> knots_;
   std::shared_ptr<const CoefficientSource> coefficients_;
+  const std::vector<double>* dense_ = nullptr;  // coefficients_'s array when it has one
   Box domain_;
   // Per axis, the Bezier extraction matrix of every cell ((degree+1)^2 each, row-major),
   // computed once: the surface-cell stage extracts hundreds of thousands of cells.
