@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Add-on benchmark in headless Blender: the bunny from selection to curves in the scene, and
-building the curves of a 100k-point result. Prints medians over repeated runs.
+"""Add-on benchmark in headless Blender: Blender's primitives (UV sphere, Subdivision Surface
+cube, Suzanne) and the bunny from selection to curves in the scene, and building the curves of a
+100k-point result. Prints medians over repeated runs.
 
 Usage (after the build):  python3 bench/addon_bench.py [--runs N]
 It starts Blender itself (blender -b --factory-startup) with the add-on from this checkout and
@@ -38,19 +39,45 @@ def inside_blender():
     print(f"add-on benchmark, Blender {bpy.app.version_string}, {os.cpu_count()} cores, "
           f"median of {runs}")
 
-    # 1. The bunny: selection to curves (mesh evaluation, distance field, extraction, curves).
-    if os.path.isfile(BUNNY):
-        bpy.ops.import_mesh.ply(filepath=BUNNY)
-        bunny = bpy.context.selected_objects[0]
-        bpy.context.view_layer.objects.active = bunny
+    def ridge_points(coll):
+        """Points of the ridge objects (point meshes drawn as curves by Geometry Nodes)."""
+        if coll is None:  # nothing found (a sphere): no collection is added
+            return 0
+        return sum(len(o.data.vertices) for o in coll.objects
+                   if o.get(scene_result.TYPE_KEY) not in (None, "umbilics", "surface"))
+
+    def click_to_curves(obj):
+        for o in bpy.context.scene.objects:
+            o.select_set(o == obj)
+        bpy.context.view_layer.objects.active = obj
         times = []
         for _ in range(runs):
             t = time.perf_counter()
             assert bpy.ops.ridges.extract() == {"FINISHED"}
             times.append(time.perf_counter() - t)
-        coll = scene_result.source_collection(bunny.name)
-        points = sum(len(s.points) for o in coll.objects if o.type == "CURVE"
-                     for s in o.data.splines)
+        return times, ridge_points(scene_result.source_collection(obj.name))
+
+    # 0. Blender's primitives as a user adds them (issue 14: under 2 s each, click to curves).
+    primitives = [("UV sphere", lambda: bpy.ops.mesh.primitive_uv_sphere_add(), 0),
+                  ("cube, Subdivision Surface 2", lambda: bpy.ops.mesh.primitive_cube_add(), 2),
+                  ("Suzanne", lambda: bpy.ops.mesh.primitive_monkey_add(), 0),
+                  ("Suzanne, Subdivision Surface 2", lambda: bpy.ops.mesh.primitive_monkey_add(), 2)]
+    for name, add, levels in primitives:
+        add()
+        obj = bpy.context.active_object
+        if levels:
+            mod = obj.modifiers.new("subsurf", "SUBSURF")
+            mod.levels = mod.render_levels = levels
+        times, points = click_to_curves(obj)
+        print(f"{name}, click to curves: {statistics.median(times):.2f} s "
+              f"(runs {', '.join(f'{x:.2f}' for x in times)}; {points} curve points; target 2 s)")
+        bpy.data.objects.remove(obj)
+
+    # 1. The bunny: selection to curves (mesh evaluation, distance field, extraction, curves).
+    if os.path.isfile(BUNNY):
+        bpy.ops.import_mesh.ply(filepath=BUNNY)
+        bunny = bpy.context.selected_objects[0]
+        times, points = click_to_curves(bunny)
         print(f"bunny, selection to curves: {statistics.median(times):.2f} s "
               f"(runs {', '.join(f'{x:.2f}' for x in times)}; {points} curve points; target 20 s)")
     else:
@@ -81,8 +108,7 @@ def inside_blender():
         t0 = time.perf_counter()
         scene_result.redraw(coll, R.Filters(), 0.002)
         redraw.append(time.perf_counter() - t0)
-    splines = sum(len(o.data.splines) for o in coll.objects if o.type == "CURVE")
-    print(f"curves for {n} points ({splines} splines): build {statistics.median(build):.3f} s, "
+    print(f"curves for {n} points ({ridge_points(coll)} drawn): build {statistics.median(build):.3f} s, "
           f"live redraw {statistics.median(redraw):.3f} s (target 1 s)")
 
 
