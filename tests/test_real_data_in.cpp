@@ -102,6 +102,34 @@ TEST(VdbSource, LevelSetEllipsoidGivesTheUmbilicsAndPrincipalPlanes) {
   }
 }
 
+TEST(VdbSource, SparseGridsGiveTheFieldOfTheirDenseCopy) {
+  // Grids whose active box is small or well filled are copied into a dense array; others stay
+  // in the tree (a stray voxel far off makes the box 3,000 x 3,000 voxels wide). Both must be
+  // the same field where they overlap, with the same ridges.
+  TempDir tmp;
+  const openvdb::FloatGrid::Ptr grid = ellipsoid_level_set(0.1);
+  write_grid(grid, tmp.file("dense.vdb"));
+  openvdb::FloatGrid::Ptr stray = grid->deepCopy();
+  stray->tree().setValue(openvdb::Coord(3000, 3000, 0), 0.9f);  // outside: no surface there
+  write_grid(stray, tmp.file("sparse.vdb"));
+  SourceSpec a, b;
+  a.path = tmp.file("dense.vdb");
+  b.path = tmp.file("sparse.vdb");
+  const LoadedSource dense = load_source(a), sparse = load_source(b);
+  ASSERT_NE(dense.surface.field->coefficients().dense_values(), nullptr);
+  ASSERT_EQ(sparse.surface.field->coefficients().dense_values(), nullptr);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec3 p{kA * u(rng), kB * u(rng), kC * u(rng)};
+    const FieldJet x = dense.surface.field->evaluate(p), y = sparse.surface.field->evaluate(p);
+    for (int i = 0; i < kJetSize; ++i) ASSERT_NEAR(x.d[i], y.d[i], 1e-9 * (1 + std::abs(x.d[i])));
+  }
+  const ExtractionResult rd = extract_ridges(dense.surface), rs = extract_ridges(sparse.surface);
+  EXPECT_EQ(rd.ridges.size(), rs.ridges.size());
+  expect_ellipsoid_umbilics(rs, 0.02);
+}
+
 TEST(VdbSource, GridTransformsMoveTheRidgesExactly) {
   TempDir tmp;
   const openvdb::FloatGrid::Ptr base = ellipsoid_level_set(0.1);
