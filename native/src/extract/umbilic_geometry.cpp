@@ -91,12 +91,16 @@ std::vector<UmbilicRay> umbilic_rays(const Surface& s, Vec3 position, double rad
       const std::optional<double> cur = sample_phi(i, t_cur);
       if (!cur) break;
       if ((*cur < 0) != (*prev < 0)) {
-        // Bisect in theta, carrying t from the bracket's start; the tracer's corrector then
-        // puts the seed on the ridge, so a bracket of 1/4096 of a sample step is plenty.
-        double a = th0, b = th1, fa = *prev;
+        // Regula falsi (Illinois) in theta, carrying t from the bracket's start, to a bracket
+        // of 1/4096 of a sample step (the tracer's corrector then puts the seed on the ridge):
+        // 4-6 evaluations where bisection took 12 (rays were a third of a CT head's umbilics).
+        double a = th0, b = th1, fa = *prev, fb = *cur;
         Vec3 ta = t_prev;
-        for (int k = 0; k < 12; ++k) {
-          const double mid = 0.5 * (a + b);
+        const double tolerance = (th1 - th0) / 4096;
+        int kept = 0;  // which end stayed at the last step: -1 b, +1 a (Illinois halves it)
+        for (int k = 0; k < 12 && b - a > tolerance; ++k) {
+          double mid = (a * fb - b * fa) / (fb - fa);
+          if (!(mid > a && mid < b)) mid = 0.5 * (a + b);
           Vec3 tm = ta;
           const std::optional<double> fm = phi_at(mid, tm);
           if (!fm) break;
@@ -104,9 +108,15 @@ std::vector<UmbilicRay> umbilic_rays(const Surface& s, Vec3 position, double rad
             a = mid;
             fa = *fm;
             ta = tm;
+            if (kept == -1) fb *= 0.5;
+            kept = -1;
           } else {
             b = mid;
+            fb = *fm;
+            if (kept == 1) fa *= 0.5;
+            kept = 1;
           }
+          if (*fm == 0) a = b = mid;
         }
         out.push_back({c, circle_point(0.5 * (a + b)), ta});
       }
