@@ -110,7 +110,7 @@ void KnotVector::build_cell_polynomials() {
       for (int k = 1; k <= kMaxDerivative; ++k)
         for (int q = 0; q + 1 < n; ++q) centred[k][q] = (q + 1) * centred[k - 1][q + 1] * 2 / width;
       for (int k = 0; k <= kMaxDerivative; ++k)
-        for (int q = 0; q < n; ++q) poly[(k * n + j) * n + q] = static_cast<double>(centred[k][q]);
+        for (int q = 0; q < n; ++q) poly[(k * n + q) * n + j] = static_cast<double>(centred[k][q]);
     }
   }
 }
@@ -160,13 +160,15 @@ void KnotVector::basis_derivatives_n(int cell, double u, int max_order, double* 
   for (int m = 1; m < N; ++m) powers[m] = powers[m - 1] * t;
   const double* poly =
       cell_polynomials_.data() + static_cast<std::size_t>(cell) * (kMaxDerivative + 1) * N * N;
-  for (int k = 0; k <= max_order; ++k)
-    for (int j = 0; j < N; ++j) {
-      const double* coefficients = poly + (k * N + j) * N;
-      double sum = 0;
-      for (int m = 0; m < N - k; ++m) sum += coefficients[m] * powers[m];
-      out[k * N + j] = sum;
+  // Rows of the N basis functions per power (contiguous), summed in increasing power.
+  for (int k = 0; k <= max_order; ++k) {
+    double sum[N] = {};
+    for (int m = 0; m < N - k; ++m) {
+      const double* row = poly + (k * N + m) * N;
+      for (int j = 0; j < N; ++j) sum[j] += row[j] * powers[m];
     }
+    for (int j = 0; j < N; ++j) out[k * N + j] = sum[j];
+  }
 }
 
 void KnotVector::basis_derivatives(int cell, double u, int max_order, double* out) const {

@@ -54,7 +54,7 @@ class KnotVector {
   // makes has): find_cell then guesses the cell instead of a binary search. 0 otherwise.
   double uniform_inverse_width_ = 0;
   // Per cell, the basis functions and their derivatives as polynomials in the cell's centred
-  // coordinate s = (2u - t_s - t_{s+1}) / (t_{s+1} - t_s) in [-1, 1]: [cell][k][j][m] is the
+  // coordinate s = (2u - t_s - t_{s+1}) / (t_{s+1} - t_s) in [-1, 1]: [cell][k][m][j] is the
   // coefficient of s^m in d^k/du^k N_{s-degree+j}. Built once from the Bezier extraction, so an
   // evaluation is a few dot products instead of the Cox-de Boor recursion.
   std::vector<double> cell_polynomials_;
