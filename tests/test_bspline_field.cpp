@@ -106,6 +106,10 @@ TEST(KnotVector, UniformKnotsFindTheCellTheDefinitionGives) {
       for (double t : kv.knots())
         for (double u : {t, std::nextafter(t, -1e300), std::nextafter(t, 1e300)}) us.push_back(u);
       for (double u : us) EXPECT_EQ(kv.find_cell(u), definition(u)) << "degree " << p << " u " << u;
+      EXPECT_EQ(kv.find_cell(INFINITY), kv.num_cells() - 1);
+      EXPECT_EQ(kv.find_cell(-INFINITY), 0);
+      const int nan_cell = kv.find_cell(NAN);  // any cell, but a cell
+      EXPECT_TRUE(nan_cell >= 0 && nan_cell < kv.num_cells());
     }
 }
 

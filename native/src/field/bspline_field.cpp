@@ -154,8 +154,8 @@ FieldJet BSplineField::evaluate(Vec3 p, int max_order) const {
   }
   FieldJet jet;
   if (px == py && py == pz && px >= 3 && px <= 5) {
-    // Dense coefficients (every grid and fit the tool makes) are read in place; sparse ones
-    // (VDB) are gathered into a block first.
+    // Dense coefficients (every grid and fit the tool makes, most VDB grids) are read in place;
+    // sparse stores (large sparse VDB trees) are gathered into a block first.
     double block[kOrder * kOrder * kOrder];
     const double* c = block;
     std::ptrdiff_t sy = nx, sz = nx * ny;

@@ -71,7 +71,7 @@ KnotVector::KnotVector(int degree, std::vector<double> knots)
   const double width = knots_[cell_spans_[0] + 1] - knots_[cell_spans_[0]];
   bool uniform = true;
   for (int s : cell_spans_)
-    uniform &= std::abs(knots_[s + 1] - knots_[s] - width) <= 1e-12 * std::abs(width);
+    uniform &= std::abs(knots_[s + 1] - knots_[s] - width) <= 1e-6 * width;  // a guess only
   if (uniform) uniform_inverse_width_ = 1 / width;
 }
 
@@ -134,8 +134,8 @@ KnotVector KnotVector::uniform(int degree, int num_coefficients, double lo, doub
 int KnotVector::find_cell(double u) const {
   const int last = num_cells() - 1;
   if (uniform_inverse_width_ > 0) {
-    // A guess from the uniform width, moved by at most a cell where rounding put it off; the
-    // same cell as the search below (first cell whose right end exceeds u).
+    // A guess from the uniform width, moved where rounding put it off: the same cell as the
+    // search below (first cell whose right end exceeds u; the last beyond hi), except NaN (0).
     const double g = (u - lo()) * uniform_inverse_width_;
     int c = g > 0 ? (g < last ? static_cast<int>(g) : last) : 0;  // NaN: 0
     while (c > 0 && u < knots_[cell_spans_[c]]) --c;

@@ -2,6 +2,9 @@
 
 #include <tbb/parallel_for.h>
 
+#include <atomic>
+#include <cmath>
+
 #include "memory_guard.hpp"
 #include "ridges/error.hpp"
 #include "ridges/field/dense_grid.hpp"
@@ -14,24 +17,33 @@ constexpr int kMaxVdbIndex = 1 << 30;
 constexpr int kMaxVdbSpan = 1 << 24;
 // A grid whose padded active box has at most this many voxels (128 MB of doubles), or no more
 // than kDenseRatio per active voxel, is copied into a dense array: evaluation then reads blocks
-// in place and the surface cells come from running minima instead of per-cell Bezier bounds
-// (the CT head as a VDB took 49.6 s against 28.6 s as NRRD; see dense_coefficients below).
+// in place and the surface cells are bounded from the array instead of gathering each
+// candidate cell's block from the tree (the CT head as a VDB took 49.2 s against 29.5 s as
+// NRRD, medians of 3).
 constexpr double kDenseAlways = 1 << 24;
 constexpr double kDenseRatio = 8;
 
 // The box `offset` .. `offset + dim - 1` of the grid as dense coefficients, inactive voxels at
-// their tile or background value (what VdbCoefficients::gather reads there).
+// their tile or background value (what VdbCoefficients::gather reads there); null when one of
+// those is not finite (only active values and the background are checked on reading).
 template <typename GridT>
 std::shared_ptr<const CoefficientSource> dense_coefficients(const GridT& grid,
                                                             openvdb::Coord offset, Index3 dim) {
   std::vector<double> values(static_cast<std::size_t>(dim[0]) * dim[1] * dim[2]);
+  std::atomic<bool> finite{true};
   tbb::parallel_for(0, dim[2], [&](int k) {
     typename GridT::ConstAccessor acc = grid.getConstAccessor();
     std::size_t n = static_cast<std::size_t>(k) * dim[0] * dim[1];
+    bool ok = true;
     for (int j = 0; j < dim[1]; ++j)
-      for (int i = 0; i < dim[0]; ++i)
-        values[n++] = static_cast<double>(acc.getValue(offset + openvdb::Coord(i, j, k)));
+      for (int i = 0; i < dim[0]; ++i) {
+        const double v = static_cast<double>(acc.getValue(offset + openvdb::Coord(i, j, k)));
+        ok &= std::isfinite(v);
+        values[n++] = v;
+      }
+    if (!ok) finite = false;
   });
+  if (!finite) return nullptr;
   return std::make_shared<DenseCoefficients>(dim, std::move(values));
 }
 }  // namespace
@@ -76,12 +88,13 @@ LoadedSource vdb_grid_source(typename GridT::ConstPtr grid, int degree) {
   const openvdb::Coord dim = active.dim() + openvdb::Coord(2 * pad);
   const Index3 size{dim.x(), dim.y(), dim.z()};
   const double box = static_cast<double>(size[0]) * size[1] * size[2];
+  // The copy and the surface cells' bounds of it (two floats per voxel) beside the tree.
   const bool dense =
       (box <= kDenseAlways || box <= kDenseRatio * static_cast<double>(grid->activeVoxelCount())) &&
-      fits_in_memory(8 * box);
-  std::shared_ptr<const CoefficientSource> coefficients =
-      dense ? dense_coefficients(*grid, offset, size)
-            : std::make_shared<VdbCoefficients<GridT>>(grid, offset, size);
+      fits_in_memory(16 * box + 32.0 * static_cast<double>(grid->activeVoxelCount()));
+  std::shared_ptr<const CoefficientSource> coefficients;
+  if (dense) coefficients = dense_coefficients(*grid, offset, size);
+  if (!coefficients) coefficients = std::make_shared<VdbCoefficients<GridT>>(grid, offset, size);
   const Vec3 origin{scale.x * offset.x(), scale.y * offset.y(), scale.z * offset.z()};
   out.surface.field =
       std::make_shared<BSplineField>(make_uniform_field(coefficients, scale, origin, degree));

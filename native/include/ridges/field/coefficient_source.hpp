@@ -24,8 +24,9 @@ class CoefficientSource {
     (void)degree;
     return std::nullopt;
   }
-  // Stores that hold every coefficient in one array (size() layout, x fastest): surface_cells
-  // then bounds all cells at once with running minima instead of gathering each block.
+  // Stores that hold every coefficient in one array (size() layout, x fastest): evaluation reads
+  // its blocks in place, and surface_cells bounds all cells at once with running minima instead
+  // of gathering each block.
   virtual const std::vector<double>* dense_values() const { return nullptr; }
 };
 

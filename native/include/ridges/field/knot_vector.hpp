@@ -50,8 +50,9 @@ class KnotVector {
   int degree_;
   std::vector<double> knots_;
   std::vector<int> cell_spans_;
-  // 1 / cell width when every cell is as wide as the first (uniform knots, as every grid the tool
-  // makes has): find_cell then guesses the cell instead of a binary search. 0 otherwise.
+  // 1 / cell width when every cell is about as wide as the first (uniform knots, as every grid
+  // the tool makes has): find_cell then guesses the cell and corrects the guess instead of a
+  // binary search. 0 otherwise.
   double uniform_inverse_width_ = 0;
   // Per cell, the basis functions and their derivatives as polynomials in the cell's centred
   // coordinate s = (2u - t_s - t_{s+1}) / (t_{s+1} - t_s) in [-1, 1]: [cell][k][m][j] is the
