@@ -9,6 +9,7 @@
 #include "ridges/error.hpp"
 #include "ridges/field/bspline_field.hpp"
 #include "ridges/field/polynomial.hpp"
+#include "support/gathered_coefficients.hpp"
 
 namespace ridges {
 namespace {
@@ -266,19 +267,6 @@ TEST(BSplineField, BezierCellsReproduceTheFieldAndBoundIt) {
   }
 }
 
-// A store without a dense array: evaluation gathers blocks from it (as from a VDB tree).
-class GatheredCoefficients final : public CoefficientSource {
- public:
-  explicit GatheredCoefficients(std::shared_ptr<const DenseCoefficients> d) : d_(std::move(d)) {}
-  Index3 size() const override { return d_->size(); }
-  void gather(Index3 first, Index3 count, double* out) const override {
-    d_->gather(first, count, out);
-  }
-
- private:
-  std::shared_ptr<const DenseCoefficients> d_;
-};
-
 TEST(BSplineField, EveryOrderAndStoreGivesTheSameJet) {
   // Evaluation reads dense coefficients in place, one code path per degree and highest order;
   // a jet of lower order must be the order-4 jet cut off, and a gathered store the same field.
@@ -293,7 +281,7 @@ TEST(BSplineField, EveryOrderAndStoreGivesTheSameJet) {
                                        KnotVector::uniform(degree[1], n[1], 0, 1),
                                        KnotVector::uniform(degree[2], n[2], 5, 7)};
     const BSplineField f(knots, dense);
-    const BSplineField g(knots, std::make_shared<GatheredCoefficients>(dense));
+    const BSplineField g(knots, std::make_shared<test::GatheredCoefficients>(dense));
     const Box box = f.domain();
     for (int trial = 0; trial < 50; ++trial) {
       Vec3 x;

@@ -130,6 +130,20 @@ TEST(VdbSource, SparseGridsGiveTheFieldOfTheirDenseCopy) {
   expect_ellipsoid_umbilics(rs, 0.02);
 }
 
+TEST(VdbSource, NonFiniteInactiveValuesKeepTheTree) {
+  // Only active values and the background are checked on reading; an inactive NaN inside the
+  // box must not stop the grid from loading (its dense copy is refused, the tree serves).
+  TempDir tmp;
+  openvdb::FloatGrid::Ptr grid = ellipsoid_level_set(0.1);
+  grid->tree().setValueOff(openvdb::Coord(0, 0, 0), std::numeric_limits<float>::quiet_NaN());
+  write_grid(grid, tmp.file("nan.vdb"));
+  SourceSpec spec;
+  spec.path = tmp.file("nan.vdb");
+  const LoadedSource src = load_source(spec);
+  EXPECT_EQ(src.surface.field->coefficients().dense_values(), nullptr);
+  expect_ellipsoid_umbilics(extract_ridges(src.surface), 0.02);
+}
+
 TEST(VdbSource, GridTransformsMoveTheRidgesExactly) {
   TempDir tmp;
   const openvdb::FloatGrid::Ptr base = ellipsoid_level_set(0.1);

@@ -15,6 +15,7 @@
 #include "ridges/extract/umbilics.hpp"
 #include "ridges/field/dense_grid.hpp"
 #include "ridges/run_control.hpp"
+#include "support/gathered_coefficients.hpp"
 #include "support/geometry_support.hpp"
 
 namespace ridges {
@@ -57,17 +58,6 @@ TEST(Stages, SurfaceCellsHoldTheSurfaceOnly) {
 // store gathers each block. Both keep the same cells, in the same order, on a noisy volume of
 // the ellipsoid (a wrapper hides the dense array, so the second run takes the gather path).
 TEST(Stages, DenseBlockBoundsKeepTheCellsGatheringKeeps) {
-  class Opaque final : public CoefficientSource {
-   public:
-    explicit Opaque(std::shared_ptr<const CoefficientSource> s) : s_(std::move(s)) {}
-    Index3 size() const override { return s_->size(); }
-    void gather(Index3 first, Index3 count, double* out) const override {
-      s_->gather(first, count, out);
-    }
-
-   private:
-    std::shared_ptr<const CoefficientSource> s_;
-  };
   DenseGrid g;
   g.size = {40, 30, 20};
   g.spacing = {0.17, 0.16, 0.13};
@@ -85,8 +75,8 @@ TEST(Stages, DenseBlockBoundsKeepTheCellsGatheringKeeps) {
     auto dense = std::make_shared<DenseCoefficients>(g.size, g.values);
     Surface a{
         std::make_shared<BSplineField>(make_uniform_field(dense, g.spacing, g.origin, degree))};
-    Surface b{std::make_shared<BSplineField>(
-        make_uniform_field(std::make_shared<Opaque>(dense), g.spacing, g.origin, degree))};
+    Surface b{std::make_shared<BSplineField>(make_uniform_field(
+        std::make_shared<test::GatheredCoefficients>(dense), g.spacing, g.origin, degree))};
     const SurfaceCells ca = find_surface_cells(a, RunControl{}),
                        cb = find_surface_cells(b, RunControl{});
     EXPECT_GT(ca.retained.size(), 100u);

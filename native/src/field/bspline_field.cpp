@@ -15,9 +15,9 @@ constexpr int kOrder = kMaxDegree + 1;  // largest number of basis functions act
 BSplineField::BSplineField(std::array<KnotVector, 3> knots,
                            std::shared_ptr<const CoefficientSource> coefficients)
     : knots_(std::move(knots)), coefficients_(std::move(coefficients)) {
-  if (coefficients_ && coefficients_->dense_values()) dense_ = coefficients_->dense_values();
   static const char* const axes[] = {"x", "y", "z"};
   if (!coefficients_) throw Error("B-spline field has no coefficients");
+  dense_ = coefficients_->dense_values();
   const Index3 n = coefficients_->size();
   for (int a = 0; a < 3; ++a) {
     const int p = knots_[a].degree();
@@ -87,8 +87,8 @@ void contract(const double* c, const double (*basis)[(kMaxOrder + 1) * kOrder], 
 
 // The same contraction with every size fixed, reading an N x N x N block in place (x stride 1,
 // y stride sy, z stride sz): each coefficient is read once for all orders, and sums run in the
-// same order as above. Evaluation is a third of a CT
-// head's run (the gather's copy alone was 9 %).
+// same order as above. Evaluation is a third of a CT head's run (the gather's copy alone was
+// 9 %).
 template <int N, int MO>
 void contract_fixed(const double* c, std::ptrdiff_t sy, std::ptrdiff_t sz,
                     const double (*basis)[(kMaxOrder + 1) * kOrder], FieldJet& jet) {
@@ -160,9 +160,9 @@ FieldJet BSplineField::evaluate(Vec3 p, int max_order) const {
     const double* c = block;
     std::ptrdiff_t sy = nx, sz = nx * ny;
     if (dense_) {
-      const Index3 n = coefficients_->size();
-      sy = n[0];
-      sz = static_cast<std::ptrdiff_t>(n[0]) * n[1];
+      // The array's strides: the knot vectors count its coefficients (checked on construction).
+      sy = knots_[0].num_coefficients();
+      sz = sy * knots_[1].num_coefficients();
       c = dense_->data() + first[0] + sy * first[1] + sz * first[2];
     } else {
       coefficients_->gather(first, {nx, ny, nz}, block);

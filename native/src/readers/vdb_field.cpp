@@ -2,9 +2,6 @@
 
 #include <tbb/parallel_for.h>
 
-#include <atomic>
-#include <cmath>
-
 #include "memory_guard.hpp"
 #include "ridges/error.hpp"
 #include "ridges/field/dense_grid.hpp"
@@ -24,27 +21,25 @@ constexpr double kDenseAlways = 1 << 24;
 constexpr double kDenseRatio = 8;
 
 // The box `offset` .. `offset + dim - 1` of the grid as dense coefficients, inactive voxels at
-// their tile or background value (what VdbCoefficients::gather reads there); null when one of
-// those is not finite (only active values and the background are checked on reading).
+// their tile or background value (what VdbCoefficients::gather reads there); null when
+// DenseCoefficients refuses one of those as not finite (only active values and the background
+// are checked on reading).
 template <typename GridT>
 std::shared_ptr<const CoefficientSource> dense_coefficients(const GridT& grid,
                                                             openvdb::Coord offset, Index3 dim) {
   std::vector<double> values(static_cast<std::size_t>(dim[0]) * dim[1] * dim[2]);
-  std::atomic<bool> finite{true};
   tbb::parallel_for(0, dim[2], [&](int k) {
     typename GridT::ConstAccessor acc = grid.getConstAccessor();
     std::size_t n = static_cast<std::size_t>(k) * dim[0] * dim[1];
-    bool ok = true;
     for (int j = 0; j < dim[1]; ++j)
-      for (int i = 0; i < dim[0]; ++i) {
-        const double v = static_cast<double>(acc.getValue(offset + openvdb::Coord(i, j, k)));
-        ok &= std::isfinite(v);
-        values[n++] = v;
-      }
-    if (!ok) finite = false;
+      for (int i = 0; i < dim[0]; ++i)
+        values[n++] = static_cast<double>(acc.getValue(offset + openvdb::Coord(i, j, k)));
   });
-  if (!finite) return nullptr;
-  return std::make_shared<DenseCoefficients>(dim, std::move(values));
+  try {
+    return std::make_shared<DenseCoefficients>(dim, std::move(values));
+  } catch (const Error&) {
+    return nullptr;
+  }
 }
 }  // namespace
 
