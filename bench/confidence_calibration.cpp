@@ -41,5 +41,9 @@ int main(int argc, char** argv) {
   for (int q = 0; q < 5; ++q)
     std::printf("%-11s %10.3g %10.3g %7.2f\n", names[q], f.measured[q], f.model[q],
                 f.model[q] / f.measured[q]);
+  for (int w = 0; w < 2; ++w)
+    std::printf("%-11s %10.3g %10.3g %7.2f  (the quarter where k%d is largest)\n",
+                w ? "slope phi2" : "slope phi1", f.curved_measured[w], f.curved_model[w],
+                f.curved_model[w] / f.curved_measured[w], w + 1);
   return 0;
 }

@@ -1,9 +1,12 @@
 // The confidence model (extract/confidence.hpp) against what sampling alone does to a fitted
 // field: it must not claim more certainty than the spread between fits of one ellipsoid meshed
-// from shifted grids (tests/support/sampling_spread.hpp). Measured ratios here (model / spread,
-// 50 samples, 12.5 edges per feature): clean 10.9, 8.3, 13.4, 2.5, 3.7 for k1 - k2, phi1, phi2
-// and their slopes; with vertex jitter of 0.15 grid spacings 5.3, 4.6, 7.6, 1.20, 2.5. A model
-// that averaged the noise more (confidence.hpp's kAveragedSpacings below about 8) fails here.
+// from shifted grids (tests/support/sampling_spread.hpp), over all points and over the quarter
+// where the slope's own curvature is largest. Measured ratios here (model / spread, 50 samples,
+// 12.5 edges per feature, 3 fits, 200 points): clean 10.9, 8.4, 13.5, 3.8, 3.8 for k1 - k2,
+// phi1, phi2 and their slopes, 3.6 and 3.9 for the slopes where k1, k2 are largest; with vertex
+// jitter of 0.15 grid spacings 5.3, 4.6, 7.6, 1.87, 2.6, 1.63, 1.91. Without the curvature term
+// (kSlopeNoiseCurvature 0) phi1's slope with jitter was 1.20 overall but 0.73 where k1 is
+// largest. A model that averaged the noise more (kAveragedSpacings below about 8) fails here.
 #include <gtest/gtest.h>
 
 #include "support/sampling_spread.hpp"
@@ -24,5 +27,8 @@ TEST(ConfidenceModel, IsNoSurerThanTheSpreadBetweenSamplings) {
       EXPECT_GT(f.measured[q], 0) << names[q] << ", jitter " << jitter;
       EXPECT_GE(f.model[q], f.measured[q]) << names[q] << ", jitter " << jitter;
     }
+    for (int w = 0; w < 2; ++w)
+      EXPECT_GE(f.curved_model[w], f.curved_measured[w])
+          << names[3 + w] << " where k" << w + 1 << " is largest, jitter " << jitter;
   }
 }

@@ -168,8 +168,10 @@ TEST(Confidence, ExactSurfacesAreCertainAndNoiseLowersIt) {
     ridges = {r};
     const ConfidenceModel model{noise, 0.5};
     assess_ridges(ridges, model);
-    // z = slope * L / 2 / (noise (2 pi / L)^3 / 2); the separation is far above its noise.
-    const double z = 0.25 / model.third_derivative_noise();
+    // z = slope * L / 2 / (noise (2 pi / L)^3 / 2) / sqrt(1 + (0.6 k1 L)^2); the separation is
+    // far above its noise.
+    const double bend = kSlopeNoiseCurvature * 2 * 0.5;
+    const double z = 0.25 / model.third_derivative_noise() / std::sqrt(1 + bend * bend);
     EXPECT_NEAR(ridges[0].confidence, confidence_of(z), 1e-3) << noise;
     EXPECT_LT(ridges[0].confidence, last + 1e-12);
     last = ridges[0].confidence;

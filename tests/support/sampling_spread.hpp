@@ -39,6 +39,9 @@ struct SpreadSetup {
 // along t2. `measured` is the spread between fits (unbiased), `model` the prediction.
 struct SpreadFigures {
   std::array<double, 5> measured{}, model{};
+  // The slopes of phi1, phi2 over the quarter of the points where k1, resp. k2, is largest (the
+  // model grows with it).
+  std::array<double, 2> curved_measured{}, curved_model{};
   double feature_scale = 0, noise = 0, spacing = 0;  // spacing: the model's (median edge)
   int points = 0;
 };
@@ -89,6 +92,8 @@ inline SpreadFigures sampling_spread(const SpreadSetup& s) {
   };
   SpreadFigures out;
   std::array<double, 5> sum{};
+  // Per point and slope: k_i, the spread's variance, the model's square.
+  std::array<std::vector<std::array<double, 3>>, 2> slopes;
   while (out.points < s.points) {
     const Vec3 d = random_unit(rng);
     Vec3 p{s.a * d.x, s.b * d.y, s.c * d.z};
@@ -114,12 +119,31 @@ inline SpreadFigures sampling_spread(const SpreadSetup& s) {
       for (const auto& x : v) mean += x[q] / v.size();
       for (const auto& x : v) var += (x[q] - mean) * (x[q] - mean) / (v.size() - 1);
       sum[q] += var;
+      if (q >= 3) {
+        const double k = q == 3 ? e.k1 : e.k2, noise = model.phi_slope_noise(k);
+        slopes[q - 3].push_back({k, var, noise * noise});
+      }
     }
     ++out.points;
   }
   for (int q = 0; q < 5; ++q) out.measured[q] = std::sqrt(sum[q] / out.points);
-  const double sigma = model.third_derivative_noise(), slope = model.phi_slope_noise();
-  out.model = {model.curvature_noise(), sigma, sigma, slope, slope};
+  const double sigma = model.third_derivative_noise();
+  out.model = {model.curvature_noise(), sigma, sigma, 0, 0};
+  for (int w = 0; w < 2; ++w) {
+    std::vector<std::array<double, 3>>& v = slopes[w];
+    std::sort(v.begin(), v.end());
+    double all = 0, curved = 0, curved_model = 0, n = 0;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      all += v[i][2];
+      if (4 * i < 3 * v.size()) continue;
+      curved += v[i][1];
+      curved_model += v[i][2];
+      ++n;
+    }
+    out.model[3 + w] = std::sqrt(all / static_cast<double>(v.size()));
+    out.curved_measured[w] = std::sqrt(curved / n);
+    out.curved_model[w] = std::sqrt(curved_model / n);
+  }
   out.feature_scale = model.feature_scale;
   out.noise = model.noise;
   out.spacing = model.spacing;

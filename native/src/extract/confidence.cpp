@@ -18,13 +18,15 @@ double ConfidenceModel::curvature_noise() const {
   return 0.5 * pass() * noise * std::pow(2 * std::numbers::pi / feature_scale, 2);
 }
 
-double ConfidenceModel::phi_slope_noise() const {
-  return slope_noise > 0 ? slope_noise : third_derivative_noise() / (0.5 * feature_scale);
+double ConfidenceModel::phi_slope_noise(double k) const {
+  if (slope_noise > 0) return slope_noise;
+  const double bend = kSlopeNoiseCurvature * k * feature_scale;
+  return third_derivative_noise() / (0.5 * feature_scale) * std::sqrt(1 + bend * bend);
 }
 
-double ConfidenceModel::point_confidence(double phi_slope, double separation) const {
+double ConfidenceModel::point_confidence(double phi_slope, double separation, double k) const {
   if (exact()) return 1;
-  return confidence_of(phi_slope / phi_slope_noise()) *
+  return confidence_of(phi_slope / phi_slope_noise(k)) *
          confidence_of(std::abs(separation) / curvature_noise());
 }
 
@@ -47,7 +49,8 @@ void assess_ridges(std::vector<Ridge>& ridges, const ConfidenceModel& model) {
     for (std::size_t i = 0; i < n; ++i) {
       std::size_t j = i;
       if (r.phi_slope[i] == 0 && n > 1) j = i + 1 < n ? i + 1 : i - 1;
-      r.point_confidence[i] = model.point_confidence(r.phi_slope[j], r.k1[j] - r.k2[j]);
+      const double k = r.curvature == Curvature::Max ? r.k1[j] : r.k2[j];
+      r.point_confidence[i] = model.point_confidence(r.phi_slope[j], r.k1[j] - r.k2[j], k);
     }
     double sum = 0, length = 0;
     for (std::size_t i = 0; i + 1 < n; ++i) {

@@ -7,7 +7,10 @@
 // at the samples' spacing e, pass = min(1, kAveragedSpacings e / L) (below that many spacings
 // per feature all of it, above only about e / L: the fit averages it). phi and the umbilic
 // cubic are third derivatives: a ridge point stands out when phi changes by more than sigma
-// over half a feature across the ridge, z = |grad_S phi| L / 2 / sigma; an umbilic when its
+// over half a feature across the ridge, z = |grad_S phi| L / 2 / sigma / sqrt(1 + (0.6 k L)^2)
+// (where the ridge's own curvature k is large against 1 / L the noise bends with the surface:
+// with vertex jitter, phi1's slope spread over the quarter of the ellipsoid where k1 is largest,
+// up to 3 at the x tips, was 1.4 times the model without the term); an umbilic when its
 // cubic |b| exceeds sigma, z = |b| / sigma. The confidence is 1 - exp(-z^2 / 2): 0.39 at one
 // sigma, 0.86 at two, 0.99 at three. Where k1 - k2 is within the curvature noise
 // pass noise (2 pi / L)^2 / 2 the principal directions, and with them phi, are noise too: a
@@ -32,6 +35,9 @@
 namespace ridges {
 
 inline constexpr double kAveragedSpacings = 10;
+// The mesh model's slope noise grows with the ridge's own curvature k (k1 or k2): sigma / (L / 2)
+// times sqrt(1 + (kSlopeNoiseCurvature k L)^2).
+inline constexpr double kSlopeNoiseCurvature = 0.6;
 
 struct ConfidenceModel {
   double noise = 0;          // rms position error of the surface (0: exact)
@@ -43,10 +49,10 @@ struct ConfidenceModel {
   // Uncertainty of third derivatives (phi, b) at this scale.
   double third_derivative_noise() const;
   double curvature_noise() const;
-  // Of |grad_S phi|: slope_noise, else sigma over half a feature.
-  double phi_slope_noise() const;
+  // Of |grad_S phi| at a ridge point of curvature k: slope_noise, else the mesh model above.
+  double phi_slope_noise(double k) const;
   // A ridge point's: that of |grad_S phi| times that of |k1 - k2|; 1 for an exact surface.
-  double point_confidence(double phi_slope, double separation) const;
+  double point_confidence(double phi_slope, double separation, double k) const;
 };
 
 // The model of a run's options (noise, feature_scale, slope_noise, sample_spacing).
