@@ -33,6 +33,20 @@ BSplineField random_field(std::mt19937_64& rng, Index3 degree, Index3 n) {
                       std::make_shared<DenseCoefficients>(n, c));
 }
 
+// One field of random coefficients on `knots`, twice: read in place (dense) and through a
+// store that only gathers (as a sparse VDB tree's).
+std::pair<BSplineField, BSplineField> dense_and_gathered(std::mt19937_64& rng,
+                                                         const std::array<KnotVector, 3>& knots) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Index3 n{knots[0].num_coefficients(), knots[1].num_coefficients(),
+                 knots[2].num_coefficients()};
+  std::vector<double> c(static_cast<std::size_t>(n[0]) * n[1] * n[2]);
+  for (double& v : c) v = u(rng);
+  const auto dense = std::make_shared<DenseCoefficients>(n, c);
+  return {BSplineField(knots, dense),
+          BSplineField(knots, std::make_shared<test::GatheredCoefficients>(dense))};
+}
+
 double distance_to_knot(const KnotVector& kv, double u) {
   double d = 1e300;
   for (double t : kv.knots()) d = std::min(d, std::abs(t - u));
@@ -267,6 +281,29 @@ TEST(BSplineField, BezierCellsReproduceTheFieldAndBoundIt) {
   }
 }
 
+TEST(BSplineField, BezierRangeIsTheRangeOfTheBezierCell) {
+  // bezier_range has its own fixed-size passes (read in place or gathered): they must give the
+  // cell's coefficient range exactly, on every cell, for every degree and store.
+  std::mt19937_64 rng(13);
+  for (const Index3 degree : {Index3{3, 3, 3}, Index3{4, 4, 4}, Index3{5, 5, 5}, Index3{5, 4, 3}}) {
+    const auto [f, g] = dense_and_gathered(rng, {random_knots(rng, degree[0], degree[0] + 5),
+                                                 random_knots(rng, degree[1], degree[1] + 4),
+                                                 random_knots(rng, degree[2], degree[2] + 6)});
+    const Index3 n = f.num_cells();
+    for (int z = 0; z < n[2]; ++z)
+      for (int y = 0; y < n[1]; ++y)
+        for (int x = 0; x < n[0]; ++x) {
+          const BezierCell bc = f.bezier_cell({x, y, z});
+          for (const BSplineField* h : {&f, &g}) {
+            const auto [lo, hi] = h->bezier_range({x, y, z});
+            EXPECT_EQ(lo, bc.min) << degree[0] << degree[1] << degree[2] << " " << x << y << z;
+            EXPECT_EQ(hi, bc.max) << degree[0] << degree[1] << degree[2] << " " << x << y << z;
+          }
+        }
+    EXPECT_THROW(f.bezier_range({n[0], 0, 0}), Error);
+  }
+}
+
 TEST(BSplineField, EveryOrderAndStoreGivesTheSameJet) {
   // Evaluation reads dense coefficients in place, one code path per degree and highest order;
   // a jet of lower order must be the order-4 jet cut off, and a gathered store the same field.
@@ -274,14 +311,9 @@ TEST(BSplineField, EveryOrderAndStoreGivesTheSameJet) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (const Index3 degree : {Index3{3, 3, 3}, Index3{4, 4, 4}, Index3{5, 5, 5}, Index3{5, 4, 3}}) {
     const Index3 n{degree[0] + 7, degree[1] + 5, degree[2] + 6};
-    std::vector<double> c(static_cast<std::size_t>(n[0]) * n[1] * n[2]);
-    for (double& v : c) v = u(rng);
-    const auto dense = std::make_shared<DenseCoefficients>(n, c);
-    std::array<KnotVector, 3> knots = {KnotVector::uniform(degree[0], n[0], -1, 2),
-                                       KnotVector::uniform(degree[1], n[1], 0, 1),
-                                       KnotVector::uniform(degree[2], n[2], 5, 7)};
-    const BSplineField f(knots, dense);
-    const BSplineField g(knots, std::make_shared<test::GatheredCoefficients>(dense));
+    const auto [f, g] = dense_and_gathered(rng, {KnotVector::uniform(degree[0], n[0], -1, 2),
+                                                 KnotVector::uniform(degree[1], n[1], 0, 1),
+                                                 KnotVector::uniform(degree[2], n[2], 5, 7)});
     const Box box = f.domain();
     for (int trial = 0; trial < 50; ++trial) {
       Vec3 x;

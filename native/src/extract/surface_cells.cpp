@@ -126,8 +126,8 @@ SurfaceCells dense_surface_cells(const Surface& s, const std::vector<double>& va
     for (int y = 0; y < n[1]; ++y)
       for (int x = 0; x < n[0]; ++x) {
         if (!bounds.may_straddle(first[0][x], first[1][y], first[2][z], s.iso)) continue;
-        const BezierCell bc = f.bezier_cell({x, y, z});
-        if (bc.min <= s.iso && s.iso <= bc.max) layers[z].push_back({x, y, z});
+        const auto [bmin, bmax] = f.bezier_range({x, y, z});
+        if (bmin <= s.iso && s.iso <= bmax) layers[z].push_back({x, y, z});
       }
   });
   return finish(std::move(out), layers, s);
@@ -160,8 +160,8 @@ SurfaceCells find_surface_cells(const Surface& s, const RunControl& control) {
     layer_min[layer] = std::min(layer_min[layer], *lo);
     layer_max[layer] = std::max(layer_max[layer], *hi);
     if (!(*lo <= s.iso && s.iso <= *hi)) return;
-    const BezierCell bc = f.bezier_cell(cell);
-    if (bc.min <= s.iso && s.iso <= bc.max) layers[layer].push_back(cell);
+    const auto [bmin, bmax] = f.bezier_range(cell);
+    if (bmin <= s.iso && s.iso <= bmax) layers[layer].push_back(cell);
   };
   const std::size_t block_size = static_cast<std::size_t>(deg[0] + 1) * (deg[1] + 1) * (deg[2] + 1);
   if (candidates) {

@@ -1,6 +1,7 @@
 #include "ridges/field/bspline_field.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <string>
 
 #include "ridges/error.hpp"
@@ -138,6 +139,53 @@ void contract_fixed(int mo, const double* c, std::ptrdiff_t sy, std::ptrdiff_t s
 
 }  // namespace
 
+namespace {
+
+// A cell's Bezier coefficients from its nx * ny * nz B-spline coefficients (read with strides
+// sy, sz; x fastest): the per-axis extraction matrices m, one axis at a time, out[i] =
+// sum_q M[i][q] in[q] along each line of the block. `t` is scratch of the block's size.
+// Inlined with constant sizes (bezier_range) the loops are unrolled.
+inline void bezier_passes(const double* in, std::ptrdiff_t sy, std::ptrdiff_t sz, int nx, int ny,
+                          int nz, const double* const m[3], double* t, double* out) {
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j) {
+      const double* row = in + j * sy + k * sz;
+      double* to = &t[(static_cast<std::size_t>(k) * ny + j) * nx];
+      for (int i = 0; i < nx; ++i) {
+        double sum = 0;
+        for (int q = 0; q < nx; ++q) sum += m[0][i * nx + q] * row[q];
+        to[i] = sum;
+      }
+    }
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        double sum = 0;
+        for (int q = 0; q < ny; ++q)
+          sum += m[1][j * ny + q] * t[(static_cast<std::size_t>(k) * ny + q) * nx + i];
+        out[(static_cast<std::size_t>(k) * ny + j) * nx + i] = sum;
+      }
+  const std::size_t layer = static_cast<std::size_t>(nx) * ny;
+  for (int k = 0; k < nz; ++k)
+    for (std::size_t ij = 0; ij < layer; ++ij) {
+      double sum = 0;
+      for (int q = 0; q < nz; ++q) sum += m[2][k * nz + q] * out[q * layer + ij];
+      t[k * layer + ij] = sum;
+    }
+  std::copy(t, t + layer * nz, out);
+}
+
+template <int N>
+std::pair<double, double> bezier_range_fixed(const double* in, std::ptrdiff_t sy, std::ptrdiff_t sz,
+                                             const double* const m[3]) {
+  double t[N * N * N], out[N * N * N];
+  bezier_passes(in, sy, sz, N, N, N, m, t, out);
+  const auto [lo, hi] = std::minmax_element(out, out + N * N * N);
+  return {*lo, *hi};
+}
+
+}  // namespace
+
 FieldJet BSplineField::evaluate(Vec3 p, int max_order) const {
   const int mo = std::clamp(max_order, 0, kMaxOrder);
   const int px = knots_[0].degree(), py = knots_[1].degree(), pz = knots_[2].degree();
@@ -154,19 +202,9 @@ FieldJet BSplineField::evaluate(Vec3 p, int max_order) const {
   }
   FieldJet jet;
   if (px == py && py == pz && px >= 3 && px <= 5) {
-    // Dense coefficients (every grid and fit the tool makes, most VDB grids) are read in place;
-    // sparse stores (large sparse VDB trees) are gathered into a block first.
     double block[kOrder * kOrder * kOrder];
-    const double* c = block;
-    std::ptrdiff_t sy = nx, sz = nx * ny;
-    if (dense_) {
-      // The array's strides: the knot vectors count its coefficients (checked on construction).
-      sy = knots_[0].num_coefficients();
-      sz = sy * knots_[1].num_coefficients();
-      c = dense_->data() + first[0] + sy * first[1] + sz * first[2];
-    } else {
-      coefficients_->gather(first, {nx, ny, nz}, block);
-    }
+    std::ptrdiff_t sy, sz;
+    const double* c = cube_at(first, nx, block, sy, sz);
     if (px == 3) contract_fixed<4>(mo, c, sy, sz, basis, jet);
     if (px == 4) contract_fixed<5>(mo, c, sy, sz, basis, jet);
     if (px == 5) contract_fixed<6>(mo, c, sy, sz, basis, jet);
@@ -176,6 +214,22 @@ FieldJet BSplineField::evaluate(Vec3 p, int max_order) const {
   coefficients_->gather(first, {nx, ny, nz}, c);
   contract(c, basis, mo, nx, ny, nz, jet);
   return jet;
+}
+
+const double* BSplineField::cube_at(Index3 first, int n, double* block, std::ptrdiff_t& sy,
+                                    std::ptrdiff_t& sz) const {
+  // Dense coefficients (every grid and fit the tool makes, most VDB grids) are read in place,
+  // with the array's strides (the knot vectors count its coefficients, checked on
+  // construction); sparse stores (large sparse VDB trees) are gathered into the block.
+  if (dense_) {
+    sy = knots_[0].num_coefficients();
+    sz = sy * knots_[1].num_coefficients();
+    return dense_->data() + first[0] + sy * first[1] + sz * first[2];
+  }
+  sy = n;
+  sz = static_cast<std::ptrdiff_t>(n) * n;
+  coefficients_->gather(first, {n, n, n}, block);
+  return block;
 }
 
 Box BSplineField::cell_box(Index3 cell) const {
@@ -189,6 +243,28 @@ Box BSplineField::cell_box(Index3 cell) const {
     box.hi[a] = kv.knots()[span + 1];
   }
   return box;
+}
+
+std::pair<double, double> BSplineField::bezier_range(Index3 cell) const {
+  const int px = knots_[0].degree();
+  if (!(px == knots_[1].degree() && px == knots_[2].degree() && px >= 3 && px <= 5)) {
+    const BezierCell bc = bezier_cell(cell);
+    return {bc.min, bc.max};
+  }
+  cell_box(cell);  // checks the index
+  const int n = px + 1;
+  const double* m[3];
+  Index3 first;
+  for (int a = 0; a < 3; ++a) {
+    first[a] = knots_[a].cell_span(cell[a]) - px;
+    m[a] = extraction_[a].data() + static_cast<std::size_t>(cell[a]) * n * n;
+  }
+  double block[kOrder * kOrder * kOrder];
+  std::ptrdiff_t sy, sz;
+  const double* c = cube_at(first, n, block, sy, sz);
+  if (px == 3) return bezier_range_fixed<4>(c, sy, sz, m);
+  if (px == 4) return bezier_range_fixed<5>(c, sy, sz, m);
+  return bezier_range_fixed<6>(c, sy, sz, m);
 }
 
 BezierCell BSplineField::bezier_cell(Index3 cell) const {
@@ -207,36 +283,8 @@ BezierCell BSplineField::bezier_cell(Index3 cell) const {
   const std::size_t size = static_cast<std::size_t>(n[0]) * n[1] * n[2];
   std::vector<double> c(size), t(size);
   coefficients_->gather(first, n, c.data());
-
-  // The per-axis extraction matrices, one axis at a time: out[i] = sum_m M[i][m] in[m] along
-  // each line of the block (x fastest).
-  const int nx = n[0], ny = n[1], nz = n[2];
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j) {
-      const double* in = &c[(static_cast<std::size_t>(k) * ny + j) * nx];
-      double* to = &t[(static_cast<std::size_t>(k) * ny + j) * nx];
-      for (int i = 0; i < nx; ++i) {
-        double sum = 0;
-        for (int q = 0; q < nx; ++q) sum += m[0][i * nx + q] * in[q];
-        to[i] = sum;
-      }
-    }
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        double sum = 0;
-        for (int q = 0; q < ny; ++q)
-          sum += m[1][j * ny + q] * t[(static_cast<std::size_t>(k) * ny + q) * nx + i];
-        c[(static_cast<std::size_t>(k) * ny + j) * nx + i] = sum;
-      }
-  const std::size_t layer = static_cast<std::size_t>(nx) * ny;
-  for (int k = 0; k < nz; ++k)
-    for (std::size_t ij = 0; ij < layer; ++ij) {
-      double sum = 0;
-      for (int q = 0; q < nz; ++q) sum += m[2][k * nz + q] * c[q * layer + ij];
-      t[k * layer + ij] = sum;
-    }
-  c.swap(t);
+  bezier_passes(c.data(), n[0], static_cast<std::ptrdiff_t>(n[0]) * n[1], n[0], n[1], n[2], m,
+                t.data(), c.data());  // in place: the first pass has read the block
   out.coefficients = std::move(c);
   const auto [lo, hi] = std::minmax_element(out.coefficients.begin(), out.coefficients.end());
   out.min = *lo;

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "ridges/box.hpp"
@@ -46,8 +48,16 @@ class BSplineField {
   // The box of a knot-span cell (0 .. num_cells()-1 per axis); throws ridges::Error outside.
   Box cell_box(Index3 cell) const;
   BezierCell bezier_cell(Index3 cell) const;
+  // The range of bezier_cell(cell)'s coefficients (min, max), the same to the last bit, without
+  // building the cell: what the surface-cell stage asks of hundreds of thousands of cells.
+  std::pair<double, double> bezier_range(Index3 cell) const;
 
  private:
+  // The n^3 coefficients from `first` (x fastest, strides sy, sz): in place when dense, else
+  // gathered into `block` ((kMaxDegree + 1)^3 doubles).
+  const double* cube_at(Index3 first, int n, double* block, std::ptrdiff_t& sy,
+                        std::ptrdiff_t& sz) const;
+
   std::array<KnotVector, 3> knots_;
   std::shared_ptr<const CoefficientSource> coefficients_;
   const std::vector<double>* dense_ = nullptr;  // coefficients_'s array when it has one
