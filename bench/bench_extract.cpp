@@ -8,17 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "median.hpp"
 #include "ridges/extract/extract_ridges.hpp"
 #include "ridges/field/polynomial_field.hpp"
 
 using namespace ridges;
-
-namespace {
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-}  // namespace
+using bench::median;
 
 int main(int argc, char** argv) {
   const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;

@@ -20,11 +20,13 @@
 #include <string>
 #include <vector>
 
+#include "median.hpp"
 #include "ridges/extract/extract_ridges.hpp"
 #include "ridges/readers/load_source.hpp"
 #include "ridges/run/extraction_run.hpp"
 
 using namespace ridges;
+using bench::median;
 
 namespace {
 
@@ -156,11 +158,6 @@ bool run_once(const std::string& path, int n, double h, Figures& f) {
     }
   }
   return true;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
 }
 
 }  // namespace

@@ -1,7 +1,6 @@
 #include "ridges/field/bspline_field.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <string>
 
 #include "ridges/error.hpp"
@@ -137,20 +136,17 @@ void contract_fixed(int mo, const double* c, std::ptrdiff_t sy, std::ptrdiff_t s
   }
 }
 
-}  // namespace
-
-namespace {
-
-// A cell's Bezier coefficients from its nx * ny * nz B-spline coefficients (read with strides
-// sy, sz; x fastest): the per-axis extraction matrices m, one axis at a time, out[i] =
-// sum_q M[i][q] in[q] along each line of the block. `t` is scratch of the block's size.
-// Inlined with constant sizes (bezier_range) the loops are unrolled.
+// A cell's Bezier coefficients into `out` (x fastest) from its nx * ny * nz B-spline
+// coefficients (read with strides sy, sz): the per-axis extraction matrices m, one axis at a
+// time, out[i] = sum_q M[i][q] in[q] along each line of the block. `scratch` is of the block's
+// size and may be `in` (the first pass has read it by then); `out` may not. Inlined with constant
+// sizes (bezier_range) the loops are unrolled.
 inline void bezier_passes(const double* in, std::ptrdiff_t sy, std::ptrdiff_t sz, int nx, int ny,
-                          int nz, const double* const m[3], double* t, double* out) {
+                          int nz, const double* const m[3], double* scratch, double* out) {
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j) {
       const double* row = in + j * sy + k * sz;
-      double* to = &t[(static_cast<std::size_t>(k) * ny + j) * nx];
+      double* to = &out[(static_cast<std::size_t>(k) * ny + j) * nx];
       for (int i = 0; i < nx; ++i) {
         double sum = 0;
         for (int q = 0; q < nx; ++q) sum += m[0][i * nx + q] * row[q];
@@ -162,24 +158,23 @@ inline void bezier_passes(const double* in, std::ptrdiff_t sy, std::ptrdiff_t sz
       for (int i = 0; i < nx; ++i) {
         double sum = 0;
         for (int q = 0; q < ny; ++q)
-          sum += m[1][j * ny + q] * t[(static_cast<std::size_t>(k) * ny + q) * nx + i];
-        out[(static_cast<std::size_t>(k) * ny + j) * nx + i] = sum;
+          sum += m[1][j * ny + q] * out[(static_cast<std::size_t>(k) * ny + q) * nx + i];
+        scratch[(static_cast<std::size_t>(k) * ny + j) * nx + i] = sum;
       }
   const std::size_t layer = static_cast<std::size_t>(nx) * ny;
   for (int k = 0; k < nz; ++k)
     for (std::size_t ij = 0; ij < layer; ++ij) {
       double sum = 0;
-      for (int q = 0; q < nz; ++q) sum += m[2][k * nz + q] * out[q * layer + ij];
-      t[k * layer + ij] = sum;
+      for (int q = 0; q < nz; ++q) sum += m[2][k * nz + q] * scratch[q * layer + ij];
+      out[k * layer + ij] = sum;
     }
-  std::copy(t, t + layer * nz, out);
 }
 
 template <int N>
 std::pair<double, double> bezier_range_fixed(const double* in, std::ptrdiff_t sy, std::ptrdiff_t sz,
                                              const double* const m[3]) {
-  double t[N * N * N], out[N * N * N];
-  bezier_passes(in, sy, sz, N, N, N, m, t, out);
+  double scratch[N * N * N], out[N * N * N];
+  bezier_passes(in, sy, sz, N, N, N, m, scratch, out);
   const auto [lo, hi] = std::minmax_element(out, out + N * N * N);
   return {*lo, *hi};
 }
@@ -281,11 +276,11 @@ BezierCell BSplineField::bezier_cell(Index3 cell) const {
     m[a] = extraction_[a].data() + static_cast<std::size_t>(cell[a]) * n[a] * n[a];
   }
   const std::size_t size = static_cast<std::size_t>(n[0]) * n[1] * n[2];
-  std::vector<double> c(size), t(size);
+  std::vector<double> c(size);
+  out.coefficients.resize(size);
   coefficients_->gather(first, n, c.data());
   bezier_passes(c.data(), n[0], static_cast<std::ptrdiff_t>(n[0]) * n[1], n[0], n[1], n[2], m,
-                t.data(), c.data());  // in place: the first pass has read the block
-  out.coefficients = std::move(c);
+                c.data(), out.coefficients.data());
   const auto [lo, hi] = std::minmax_element(out.coefficients.begin(), out.coefficients.end());
   out.min = *lo;
   out.max = *hi;
