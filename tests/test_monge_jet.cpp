@@ -6,6 +6,7 @@
 #include <random>
 
 #include "ridges/error.hpp"
+#include "ridges/extract/seed_refinement.hpp"
 #include "ridges/surface/monge_jet.hpp"
 #include "ridges/surface/surface_projection.hpp"
 #include "support/geometry_support.hpp"
@@ -178,6 +179,41 @@ TEST(MongeJet, RotatedEllipsoidHasTheSameInvariantsAtCorrespondingPoints) {
       for (int k = 0; k < 5; k += 2) EXPECT_NEAR(mr.c[k], m.c[k], 1e-8 * (1 + std::abs(m.c[k])));
     }
   }
+}
+
+// The Hessian of k_i (seed_refinement.hpp, Newton's Jacobian for critical points) against
+// central differences of grad_S k_i between surface points on either side, on the tangle, whose
+// fourth-order coefficients are far from those of a quadric.
+TEST(MongeJet, CurvatureHessianIsTheDerivativeOfTheCurvatureGradient) {
+  const Surface s =
+      test::polynomial_surface("x^4-5*x^2+y^4-5*y^2+z^4-5*z^2+11.8", Box{{-3, -3, -3}, {3, 3, 3}});
+  std::mt19937_64 rng(17);
+  int checked = 0;
+  for (int i = 0; i < 80; ++i) {
+    const Vec3 p = project_to_surface(s, 2.2 * test::random_unit(rng));
+    const MongeJet m = monge_jet_at(s, p);
+    if (m.k1 - m.k2 < 0.1 * (std::abs(m.k1) + std::abs(m.k2))) continue;  // near an umbilic
+    const double h = 1e-4;
+    for (Curvature c : {Curvature::Max, Curvature::Min}) {
+      const CurvatureHessian H = curvature_hessian(m, c);
+      const Vec3 e[2] = {m.t1, m.t2};
+      double fd[2][2];
+      for (int col = 0; col < 2; ++col) {
+        const Vec3 plus =
+            curvature_gradient(monge_jet_at(s, project_to_surface(s, p + h * e[col])), c);
+        const Vec3 minus =
+            curvature_gradient(monge_jet_at(s, project_to_surface(s, p - h * e[col])), c);
+        for (int row = 0; row < 2; ++row) fd[row][col] = dot(plus - minus, e[row]) / (2 * h);
+      }
+      const double scale = 1 + std::abs(H.xx) + std::abs(H.xy) + std::abs(H.yy);
+      EXPECT_NEAR(H.xx, fd[0][0], 1e-5 * scale);
+      EXPECT_NEAR(H.xy, fd[0][1], 1e-5 * scale);
+      EXPECT_NEAR(H.xy, fd[1][0], 1e-5 * scale);
+      EXPECT_NEAR(H.yy, fd[1][1], 1e-5 * scale);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 60);
 }
 
 TEST(MongeJet, ZeroGradientIsReportedNotComputed) {

@@ -11,30 +11,30 @@ Vec3 curvature_gradient(const MongeJet& m, Curvature c) {
   return c == Curvature::Max ? m.b[0] * m.t1 + m.b[1] * m.t2 : m.b[2] * m.t1 + m.b[3] * m.t2;
 }
 
+CurvatureHessian curvature_hessian(const MongeJet& m, Curvature c) {
+  const double d = m.k1 - m.k2;
+  const double b1 = m.b[1], b2 = m.b[2];
+  if (c == Curvature::Max)
+    return {m.c[0] - 3 * m.k1 * m.k1 * m.k1 + 2 * b1 * b1 / d, m.c[1] + 2 * b1 * b2 / d,
+            m.c[2] - m.k1 * m.k2 * m.k2 + 2 * b2 * b2 / d};
+  return {m.c[2] - m.k2 * m.k1 * m.k1 - 2 * b1 * b1 / d, m.c[3] - 2 * b1 * b2 / d,
+          m.c[4] - 3 * m.k2 * m.k2 * m.k2 - 2 * b2 * b2 / d};
+}
+
 std::optional<Vec3> locate_critical_point(const Surface& s, Vec3 start, Curvature c,
-                                          double max_travel, double tolerance, double fd) {
+                                          double max_travel, double tolerance) {
   Vec3 p = start;
   for (int it = 0; it < 25; ++it) {
     MongeJet m;
     if (!compute_monge_jet(s.field->evaluate(p, 4), s.interior, m)) return std::nullopt;
-    const Vec3 e[2] = {m.t1, m.t2};
-    const Vec3 g = curvature_gradient(m, c);
-    double J[2][2];
-    for (int col = 0; col < 2; ++col) {
-      MongeJet mp, mm;
-      if (!compute_monge_jet(s.field->evaluate(p + fd * e[col], 4), s.interior, mp) ||
-          !compute_monge_jet(s.field->evaluate(p - fd * e[col], 4), s.interior, mm))
-        return std::nullopt;
-      const Vec3 dg = (1.0 / (2 * fd)) * (curvature_gradient(mp, c) - curvature_gradient(mm, c));
-      J[0][col] = dot(dg, e[0]);
-      J[1][col] = dot(dg, e[1]);
-    }
-    const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
-    if (!(std::abs(det) > 0)) return std::nullopt;
-    const double r0 = dot(g, e[0]), r1 = dot(g, e[1]);
-    const double dx = -(J[1][1] * r0 - J[0][1] * r1) / det;
-    const double dy = -(-J[1][0] * r0 + J[0][0] * r1) / det;
-    ProjectionResult r = try_project_to_surface(s, p + dx * e[0] + dy * e[1]);
+    const CurvatureHessian H = curvature_hessian(m, c);
+    const double det = H.xx * H.yy - H.xy * H.xy;
+    if (!(std::abs(det) > 0) || !std::isfinite(det)) return std::nullopt;
+    const double r0 = c == Curvature::Max ? m.b[0] : m.b[2];
+    const double r1 = c == Curvature::Max ? m.b[1] : m.b[3];
+    const double dx = -(H.yy * r0 - H.xy * r1) / det;
+    const double dy = -(-H.xy * r0 + H.xx * r1) / det;
+    ProjectionResult r = try_project_to_surface(s, p + dx * m.t1 + dy * m.t2);
     if (!r.point) return std::nullopt;
     p = *r.point;
     if (norm(p - start) > max_travel) return std::nullopt;

@@ -105,8 +105,8 @@ class UnitSeeds {
       if ((std::abs(turning) > 0.4 * M_PI || ambiguous) && !any_umbilic_like) {
         ProjectionResult r = try_project_to_surface(s_, centroid);
         if (r.point) {
-          auto p = locate_critical_point(s_, *r.point, curvature, 2 * cell_diagonal,
-                                         newton_tolerance, 1e-5 * o_.diagonal);
+          auto p =
+              locate_critical_point(s_, *r.point, curvature, 2 * cell_diagonal, newton_tolerance);
           if (p) out_.critical_points.push_back({curvature, *p});
         }
       }
