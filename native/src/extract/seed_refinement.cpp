@@ -46,7 +46,7 @@ std::optional<Vec3> locate_critical_point(const Surface& s, Vec3 start, Curvatur
 Vec3 refine_crossing(const Surface& s, const CrossingSeed& cs) {
   double lo = 0, hi = 1, flo = cs.phi_a, fhi = cs.phi_b;
   Vec3 guess = 0.5 * (cs.a + cs.b);
-  for (int it = 0; it < 8; ++it) {
+  for (int it = 0; it < 3; ++it) {
     const double mid = (lo * fhi - hi * flo) / (fhi - flo);
     ProjectionResult pr = try_project_to_surface(s, cs.a + mid * (cs.b - cs.a));
     if (!pr.point) break;

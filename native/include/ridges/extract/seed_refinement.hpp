@@ -29,8 +29,10 @@ CurvatureHessian curvature_hessian(const MongeJet& m, Curvature c);
 std::optional<Vec3> locate_critical_point(const Surface& s, Vec3 start, Curvature c,
                                           double max_travel, double tolerance);
 
-// A surface point near where phi of the seed's curvature vanishes between its two samples (eight
-// regula falsi steps, each projected onto the surface): the start for the ridge corrector.
+// A surface point near where phi of the seed's curvature vanishes between its two samples (three
+// regula falsi steps, each projected onto the surface): the start for the ridge corrector, which
+// converges from there (eight steps took a third of a CT head's tracing; after three, 100.00 % of
+// its shown ridge length and the fandisk's lies within 0.5 % of the diagonal of what eight gave).
 Vec3 refine_crossing(const Surface& s, const CrossingSeed& seed);
 
 }  // namespace ridges
