@@ -54,10 +54,8 @@ TEST(Stages, SurfaceCellsHoldTheSurfaceOnly) {
   EXPECT_THROW(find_surface_cells(outside, RunControl{}), Error);
 }
 
-// A dense store's cells come from running block bounds (one pass over the array); any other
-// store gathers each block. Both keep the same cells, in the same order, on a noisy volume of
-// the ellipsoid (a wrapper hides the dense array, so the second run takes the gather path).
-TEST(Stages, DenseBlockBoundsKeepTheCellsGatheringKeeps) {
+// The ellipsoid sampled on an anisotropic grid, with noise 0.01 (a scan's ridges and umbilics).
+DenseGrid noisy_ellipsoid_grid() {
   DenseGrid g;
   g.size = {40, 30, 20};
   g.spacing = {0.17, 0.16, 0.13};
@@ -71,6 +69,14 @@ TEST(Stages, DenseBlockBoundsKeepTheCellsGatheringKeeps) {
                      z = g.origin.z + k * g.spacing.z;
         g.values.push_back(x * x / 9 + y * y / 4 + z * z - 1 + noise(rng));
       }
+  return g;
+}
+
+// A dense store's cells come from running block bounds (one pass over the array); any other
+// store gathers each block. Both keep the same cells, in the same order, on a noisy volume of
+// the ellipsoid (a wrapper hides the dense array, so the second run takes the gather path).
+TEST(Stages, DenseBlockBoundsKeepTheCellsGatheringKeeps) {
+  const DenseGrid g = noisy_ellipsoid_grid();
   for (int degree : {3, 4, 5}) {
     auto dense = std::make_shared<DenseCoefficients>(g.size, g.values);
     Surface a{
@@ -116,6 +122,53 @@ TEST(Stages, SeedsBracketTheEllipsoidsUmbilics) {
     for (const Vec3& c : seeds.umbilics) nearest = std::min(nearest, norm(c - u));
     EXPECT_LT(nearest, 1e-6) << "umbilic (" << u.x << ", " << u.y << ", " << u.z << ")";
   }
+}
+
+// Cells sampled in blocks share the samples on their common edges and give the seeds each cell
+// gives on its own, in the same order: on a noisy ellipsoid volume, one sub-cell per cell and
+// eight (seed spacings 0.2 and 0.07 against cells 0.17 x 0.16 x 0.13), with an extent that cuts
+// the cells at x > 1 (those are sampled cell by cell either way).
+bool same(Vec3 a, Vec3 b) {
+  return a.x == b.x && a.y == b.y && a.z == b.z;
+}
+
+TEST(Stages, SeedsOfCellBlocksAreThoseOfEachCellOnItsOwn) {
+  const DenseGrid g = noisy_ellipsoid_grid();
+  Surface s{std::make_shared<BSplineField>(make_uniform_field(
+      std::make_shared<DenseCoefficients>(g.size, g.values), g.spacing, g.origin, 5))};
+  const SurfaceCells cells = find_surface_cells(s, RunControl{});
+  for (double spacing : {0.2, 0.07})
+    for (bool cut : {false, true}) {
+      SeedOptions o;
+      o.diagonal = kBox.diagonal();
+      o.spacing = spacing;
+      if (cut) o.extent = Box{{-4, -3, -2}, {1, 3, 2}};
+      o.block_cells = 1;
+      const SeedSet single = find_seeds(s, cells, o, RunControl{});
+      o.block_cells = 8;
+      const SeedSet blocks = find_seeds(s, cells, o, RunControl{});
+      SCOPED_TRACE("spacing " + std::to_string(spacing) + (cut ? ", cut" : ""));
+      EXPECT_GT(single.crossings.size(), 1000u);
+      EXPECT_GT(single.critical_points.size(), 10u);
+      EXPECT_GT(single.umbilics.size(), 4u);
+      EXPECT_EQ(blocks.sub_cells, single.sub_cells);
+      // Every crossed edge but those on a block's faces is shared by four cells.
+      EXPECT_LT(blocks.surface_samples, 0.6 * single.surface_samples);
+      ASSERT_EQ(blocks.crossings.size(), single.crossings.size());
+      for (std::size_t i = 0; i < single.crossings.size(); ++i) {
+        const CrossingSeed &a = single.crossings[i], &b = blocks.crossings[i];
+        EXPECT_TRUE(a.curvature == b.curvature && same(a.a, b.a) && same(a.b, b.b) &&
+                    same(a.orient, b.orient) && a.phi_a == b.phi_a && a.phi_b == b.phi_b)
+            << "crossing " << i;
+      }
+      ASSERT_EQ(blocks.critical_points.size(), single.critical_points.size());
+      for (std::size_t i = 0; i < single.critical_points.size(); ++i)
+        EXPECT_TRUE(same(single.critical_points[i].position, blocks.critical_points[i].position) &&
+                    single.critical_points[i].curvature == blocks.critical_points[i].curvature);
+      ASSERT_EQ(blocks.umbilics.size(), single.umbilics.size());
+      for (std::size_t i = 0; i < single.umbilics.size(); ++i)
+        EXPECT_TRUE(same(single.umbilics[i], blocks.umbilics[i])) << "umbilic " << i;
+    }
 }
 
 TEST(Stages, UmbilicStageAloneFindsTheFourLemons) {

@@ -1,7 +1,8 @@
 // Seed points for tracing, found on a sampling of the surface. Each retained knot-span cell is
-// cut into sub-cells no wider than the seed spacing; where a sub-cell's corners straddle the
-// isovalue, the surface points on its edges are chained into the loop(s) where the surface
-// crosses the sub-cell's faces. Around each loop:
+// cut into sub-cells no wider than the seed spacing (neighbouring cells share the samples on
+// their common edges); where a sub-cell's corners straddle the isovalue, the surface points on
+// its edges are chained into the loop(s) where the surface crosses the sub-cell's faces. Around
+// each loop:
 //  - a sign change of phi_i between neighbours (t_i aligned) brackets a ridge: a crossing seed;
 //  - a half turn of t1 encloses an umbilic, refined by Newton;
 //  - a full turn of grad_S k_i encloses a critical point of k_i (a ridge point), refined by Newton.
@@ -29,6 +30,9 @@ struct SeedOptions {
   bool curvature[2] = {true, true};  // max, min
   // Where the surface can be (surface_extent.hpp): cells are sampled only inside it.
   std::optional<Box> extent;
+  // Whole cells of one size are sampled in blocks of up to this many along each axis, sharing
+  // the samples on their common edges (the seeds are the same for any value; 1: cell by cell).
+  int block_cells = 8;
 };
 
 // Two surface points between which phi of `curvature` changes sign, t aligned to `orient`.
