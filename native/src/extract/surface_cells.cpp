@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 
@@ -12,23 +13,26 @@ namespace ridges {
 
 namespace {
 
-// Bounds of every coefficient block (the block at c holds c .. c + degree per axis) from a dense
-// array: running minima and maxima along x and y per z layer, then along z per cell layer. The
-// floats are rounded outward, so the bounds only ever widen: a cell they keep is confirmed by
-// its Bezier range as before. One pass over the array instead of a gather of (degree+1)^3 per
-// cell (with the Bezier matrices computed once per cell, the CT head's 6.5M-cell stage went
-// from 7.2 to 1.3 s).
-class DenseBlockBounds {
+// Which coefficient blocks (the block at c holds c .. c + degree per axis) of a dense array may
+// straddle iso: running minima and maxima along x and y per z layer, kept per layer as two bits
+// (the minimum at or below iso, the maximum at or above), then or-ed along z per cell layer. The
+// bounds are rounded outward to floats first, so they only ever widen: a cell they keep is
+// confirmed by its Bezier range as before. One pass over the array instead of a gather of
+// (degree+1)^3 per cell (with the Bezier matrices computed once per cell, the CT head's
+// 6.5M-cell stage went from 7.2 to 1.3 s), and one byte per coefficient (the two floats of
+// each block's bounds were as large as the coefficients themselves at 512^3).
+class DenseBlockStraddles {
  public:
-  DenseBlockBounds(const std::vector<double>& v, Index3 n, Index3 deg, const RunControl& control)
+  DenseBlockStraddles(const std::vector<double>& v, Index3 n, Index3 deg, double iso,
+                      const RunControl& control)
       : blocks_{n[0] - deg[0], n[1] - deg[1], n[2] - deg[2]}, deg_(deg) {
     // Indexed by a block's first coefficient (cell_span - degree), so repeated knots work too.
     const std::size_t layer = static_cast<std::size_t>(blocks_[0]) * blocks_[1];
-    lo_.resize(layer * n[2]);
-    hi_.resize(layer * n[2]);
+    sides_.resize(layer * n[2]);
     tbb::parallel_for(0, n[2], [&](int z) {
       control.check();
-      std::vector<float> row_lo(static_cast<std::size_t>(blocks_[0]) * n[1]), row_hi(row_lo.size());
+      std::vector<double> row_lo(static_cast<std::size_t>(blocks_[0]) * n[1]),
+          row_hi(row_lo.size());
       for (int y = 0; y < n[1]; ++y) {
         const double* row = v.data() + static_cast<std::size_t>(n[0]) * (y + std::size_t(n[1]) * z);
         for (int x = 0; x < blocks_[0]; ++x) {
@@ -37,39 +41,36 @@ class DenseBlockBounds {
             a = std::min(a, row[x + d]);
             b = std::max(b, row[x + d]);
           }
-          row_lo[x + std::size_t(blocks_[0]) * y] = down(a);
-          row_hi[x + std::size_t(blocks_[0]) * y] = up(b);
+          row_lo[x + std::size_t(blocks_[0]) * y] = a;
+          row_hi[x + std::size_t(blocks_[0]) * y] = b;
         }
       }
-      float* out_lo = lo_.data() + layer * z;
-      float* out_hi = hi_.data() + layer * z;
+      std::uint8_t* out = sides_.data() + layer * z;
       for (int y = 0; y < blocks_[1]; ++y)
         for (int x = 0; x < blocks_[0]; ++x) {
-          float a = row_lo[x + std::size_t(blocks_[0]) * y],
-                b = row_hi[x + std::size_t(blocks_[0]) * y];
+          double a = row_lo[x + std::size_t(blocks_[0]) * y],
+                 b = row_hi[x + std::size_t(blocks_[0]) * y];
           for (int d = 1; d <= deg[1]; ++d) {
             a = std::min(a, row_lo[x + std::size_t(blocks_[0]) * (y + d)]);
             b = std::max(b, row_hi[x + std::size_t(blocks_[0]) * (y + d)]);
           }
-          out_lo[x + std::size_t(blocks_[0]) * y] = a;
-          out_hi[x + std::size_t(blocks_[0]) * y] = b;
+          out[x + std::size_t(blocks_[0]) * y] = static_cast<std::uint8_t>(
+              (down(a) <= iso ? kBelow : 0) | (up(b) >= iso ? kAbove : 0));
         }
     });
   }
 
   // Whether the block starting at coefficient (x, y, z) may straddle iso.
-  bool may_straddle(int x, int y, int z, double iso) const {
+  bool may_straddle(int x, int y, int z) const {
     const std::size_t layer = static_cast<std::size_t>(blocks_[0]) * blocks_[1];
     const std::size_t at = x + static_cast<std::size_t>(blocks_[0]) * y;
-    float a = lo_[at + layer * z], b = hi_[at + layer * z];
-    for (int d = 1; d <= deg_[2]; ++d) {
-      a = std::min(a, lo_[at + layer * (z + d)]);
-      b = std::max(b, hi_[at + layer * (z + d)]);
-    }
-    return a <= iso && iso <= b;
+    std::uint8_t sides = 0;
+    for (int d = 0; d <= deg_[2]; ++d) sides |= sides_[at + layer * (z + d)];
+    return sides == (kBelow | kAbove);
   }
 
  private:
+  static constexpr std::uint8_t kBelow = 1, kAbove = 2;
   static float down(double v) {
     const float f = static_cast<float>(v);
     return f <= v ? f : std::nextafter(f, -std::numeric_limits<float>::infinity());
@@ -80,7 +81,7 @@ class DenseBlockBounds {
   }
 
   Index3 blocks_, deg_;
-  std::vector<float> lo_, hi_;
+  std::vector<std::uint8_t> sides_;  // per z layer: kBelow, kAbove of its x-y block bounds
 };
 
 // A constant field straddles its own value everywhere: every cell would be kept and every
@@ -116,7 +117,7 @@ SurfaceCells dense_surface_cells(const Surface& s, const std::vector<double>& va
   out.field_min = *lo;
   out.field_max = *hi;
   check_not_constant(out);
-  const DenseBlockBounds bounds(values, f.coefficients().size(), deg, control);
+  const DenseBlockStraddles bounds(values, f.coefficients().size(), deg, s.iso, control);
   std::array<std::vector<int>, 3> first;
   for (int a = 0; a < 3; ++a)
     for (int c = 0; c < n[a]; ++c) first[a].push_back(f.knots(a).cell_span(c) - deg[a]);
@@ -125,7 +126,7 @@ SurfaceCells dense_surface_cells(const Surface& s, const std::vector<double>& va
     control.check();
     for (int y = 0; y < n[1]; ++y)
       for (int x = 0; x < n[0]; ++x) {
-        if (!bounds.may_straddle(first[0][x], first[1][y], first[2][z], s.iso)) continue;
+        if (!bounds.may_straddle(first[0][x], first[1][y], first[2][z])) continue;
         const auto [bmin, bmax] = f.bezier_range({x, y, z});
         if (bmin <= s.iso && s.iso <= bmax) layers[z].push_back({x, y, z});
       }

@@ -49,4 +49,10 @@ BSplineField make_grid_field(const DenseGrid& grid, int degree) {
                             grid.spacing, grid.origin, degree);
 }
 
+BSplineField make_grid_field(DenseGrid&& grid, int degree) {
+  grid_field_domain(grid, degree);
+  return make_uniform_field(std::make_shared<DenseCoefficients>(grid.size, std::move(grid.values)),
+                            grid.spacing, grid.origin, degree);
+}
+
 }  // namespace ridges

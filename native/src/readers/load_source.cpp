@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <optional>
+#include <utility>
 
 #include "memory_guard.hpp"
 #include "ridges/error.hpp"
@@ -35,20 +35,20 @@ LoadedSource volume_source(VolumeData&& v, const SourceSpec& spec, const std::st
     out.notices.push_back("no --iso given: using the middle of the value range, " +
                           std::to_string(out.surface.iso));
   }
+  // The scan's own noise, measured in the voxels as read, for the confidence stage; then the
+  // voxels become the field's coefficients (moved, not copied: a volume is held once).
+  const VoxelNoiseSample raw = sample_voxel_noise(v.grid, out.surface.iso);
   // A feature scale above the B-spline's own smooths the voxels first (volume_noise.hpp); the
   // default keeps the volume as given.
   Vec3 blur{0, 0, 0};
-  std::optional<DenseGrid> blurred;
   if (spec.scale > 0) {
     blur = scale_blur(v.grid.spacing, spec.scale, spec.degree);
-    blurred = v.grid;
-    blur_grid(*blurred, blur);
+    blur_grid(v.grid, blur);
   }
   out.surface.field =
-      std::make_shared<BSplineField>(make_grid_field(blurred ? *blurred : v.grid, spec.degree));
-  // The scan's own noise, measured in the voxels as read, for the confidence stage.
+      std::make_shared<BSplineField>(make_grid_field(std::move(v.grid), spec.degree));
   const VolumeNoise noise =
-      volume_noise(v.grid, *out.surface.field, out.surface.iso, spec.degree, blur);
+      volume_noise(raw, *out.surface.field, out.surface.iso, spec.degree, blur);
   weigh_by_noise(out, noise);
   return out;
 }

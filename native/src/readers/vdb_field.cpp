@@ -83,10 +83,10 @@ LoadedSource vdb_grid_source(typename GridT::ConstPtr grid, int degree) {
   const openvdb::Coord dim = active.dim() + openvdb::Coord(2 * pad);
   const Index3 size{dim.x(), dim.y(), dim.z()};
   const double box = static_cast<double>(size[0]) * size[1] * size[2];
-  // The copy and the surface cells' bounds of it (two floats per voxel) beside the tree.
+  // The copy and the surface cells' straddle bits of it (a byte per voxel) beside the tree.
   const bool dense =
       (box <= kDenseAlways || box <= kDenseRatio * static_cast<double>(grid->activeVoxelCount())) &&
-      fits_in_memory(16 * box + 32.0 * static_cast<double>(grid->activeVoxelCount()));
+      fits_in_memory(9 * box + 32.0 * static_cast<double>(grid->activeVoxelCount()));
   std::shared_ptr<const CoefficientSource> coefficients;
   if (dense) coefficients = dense_coefficients(*grid, offset, size);
   if (!coefficients) coefficients = std::make_shared<VdbCoefficients<GridT>>(grid, offset, size);

@@ -263,25 +263,30 @@ VolumeData read_raw(const std::string& path, const RawSpec& spec) {
                 std::to_string(spec.size[2]) + " " + spec.type + " needs " +
                 std::to_string(needed));
   check_volume_memory(path, static_cast<double>(count));
-  std::vector<unsigned char> raw(count * bytes);
-  std::ifstream in(path, std::ios::binary);
-  if (!in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size())))
-    throw Error(path + ": read error");
   VolumeData v;
   v.grid.size = spec.size;
   v.grid.spacing = spec.spacing;
   v.world_from_grid.t = spec.origin;  // as set_axes: the origin stays out of the knots
   v.grid.values.resize(count);
   const bool swap = spec.big_endian;  // this machine is little-endian
+  std::ifstream in(path, std::ios::binary);
+  // Read and decoded in chunks, so that the file's bytes are not held beside the values.
+  constexpr std::size_t kChunk = std::size_t{1} << 20;  // samples
+  std::vector<unsigned char> raw(std::min<std::size_t>(count, kChunk) * bytes);
   auto decode = [&](auto sample) {
     using T = decltype(sample);
-    for (std::size_t i = 0; i < count; ++i) {
-      unsigned char b[sizeof(T)];
-      std::memcpy(b, &raw[i * sizeof(T)], sizeof(T));
-      if (swap) std::reverse(b, b + sizeof(T));
-      T y;
-      std::memcpy(&y, b, sizeof(T));
-      v.grid.values[i] = static_cast<double>(y);
+    for (std::size_t first = 0; first < count; first += kChunk) {
+      const std::size_t n = std::min(kChunk, count - first);
+      if (!in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(n * bytes)))
+        throw Error(path + ": read error");
+      for (std::size_t i = 0; i < n; ++i) {
+        unsigned char b[sizeof(T)];
+        std::memcpy(b, &raw[i * sizeof(T)], sizeof(T));
+        if (swap) std::reverse(b, b + sizeof(T));
+        T y;
+        std::memcpy(&y, b, sizeof(T));
+        v.grid.values[first + i] = static_cast<double>(y);
+      }
     }
   };
   switch (kind) {

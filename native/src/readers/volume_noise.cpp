@@ -157,29 +157,44 @@ double voxel_noise(const DenseGrid& grid, double iso) {
   return noise_at(grid, surface_voxels(grid, iso));
 }
 
-VolumeNoise volume_noise(const DenseGrid& grid, const BSplineField& field, double iso, int degree,
-                         const Vec3& blur) {
-  VolumeNoise out;
+VoxelNoiseSample sample_voxel_noise(const DenseGrid& grid, double iso) {
+  VoxelNoiseSample out;
+  out.spacing = grid.spacing;
   for (int a = 0; a < 3; ++a)
     if (grid.size[a] < 3) return out;
   const std::vector<Index3> voxels = surface_voxels(grid, iso);
   out.voxel_sigma = noise_at(grid, voxels);
-  if (!(out.voxel_sigma > 0)) return out;
-  // |grad f| at voxel centres next to the isosurface (within half a voxel of it, to first order).
   const std::size_t stride = std::max<std::size_t>(1, voxels.size() / 4000);
-  std::vector<double> gradients;
-  const Box domain = field.domain();
   for (std::size_t v = 0; v < voxels.size(); v += stride) {
     const Index3 c = voxels[v];
-    const Vec3 p{grid.origin.x + c[0] * grid.spacing.x, grid.origin.y + c[1] * grid.spacing.y,
-                 grid.origin.z + c[2] * grid.spacing.z};
+    out.points.push_back({grid.origin.x + c[0] * grid.spacing.x,
+                          grid.origin.y + c[1] * grid.spacing.y,
+                          grid.origin.z + c[2] * grid.spacing.z});
+  }
+  return out;
+}
+
+VolumeNoise volume_noise(const DenseGrid& raw, const BSplineField& field, double iso, int degree,
+                         const Vec3& blur) {
+  return volume_noise(sample_voxel_noise(raw, iso), field, iso, degree, blur);
+}
+
+VolumeNoise volume_noise(const VoxelNoiseSample& raw, const BSplineField& field, double iso,
+                         int degree, const Vec3& blur) {
+  VolumeNoise out;
+  out.voxel_sigma = raw.voxel_sigma;
+  if (!(out.voxel_sigma > 0)) return out;
+  // |grad f| at voxel centres next to the isosurface (within half a voxel of it, to first order).
+  std::vector<double> gradients;
+  const Box domain = field.domain();
+  const double finest = std::min({raw.spacing.x, raw.spacing.y, raw.spacing.z});
+  for (const Vec3& p : raw.points) {
     bool inside = true;
     for (int a = 0; a < 3; ++a) inside &= p[a] >= domain.lo[a] && p[a] <= domain.hi[a];
     if (!inside) continue;
     const FieldJet jet = field.evaluate(p, 1);
     const double g = norm(jet.gradient());
-    const double h = std::min({grid.spacing.x, grid.spacing.y, grid.spacing.z});
-    if (g > 0 && std::abs(jet.value() - iso) < 0.5 * g * h) gradients.push_back(g);
+    if (g > 0 && std::abs(jet.value() - iso) < 0.5 * g * finest) gradients.push_back(g);
   }
   out.gradient = median(gradients);
   if (!(out.gradient > 0)) return out;
@@ -189,7 +204,7 @@ VolumeNoise volume_noise(const DenseGrid& grid, const BSplineField& field, doubl
     for (int d : {0, 2, 3, 4}) gain[a][d] = kernel_gain(degree, d, blur[a]);
   double var2 = 0, var3 = 0, var4 = 0;
   for (int a = 0; a < 3; ++a) {
-    const double h = grid.spacing[a];
+    const double h = raw.spacing[a];
     const double across = gain[(a + 1) % 3][0] * gain[(a + 2) % 3][0];
     var2 += gain[a][2] * across / std::pow(h, 4) / 3;
     var3 += gain[a][3] * across / std::pow(h, 6) / 3;

@@ -20,6 +20,8 @@ struct DenseGrid {
 // the grid low-pass filtered by the B-spline kernel. The domain is therefore inset by
 // (degree-1)/2 voxels on each side. Throws ridges::Error for too small a grid, bad spacing, NaN.
 BSplineField make_grid_field(const DenseGrid& grid, int degree = kDefaultFieldDegree);
+// The same, taking the values over instead of copying them (a volume is then held once).
+BSplineField make_grid_field(DenseGrid&& grid, int degree = kDefaultFieldDegree);
 
 // The same for any coefficient store laid out as a uniform grid: coefficient (0, 0, 0) sits at
 // `origin`, neighbours `spacing` apart.

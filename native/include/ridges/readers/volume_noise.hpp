@@ -28,8 +28,20 @@ struct VolumeNoise {
   double feature_scale = 0, noise = 0;
 };
 
+// What volume_noise needs of the voxels as read: their noise and where the field's gradient is
+// measured (voxel centres next to the isosurface, at most about 4000). Taken before the voxels
+// become the field's coefficients, so that they need not be kept beside them.
+struct VoxelNoiseSample {
+  double voxel_sigma = 0;  // voxel_noise
+  Vec3 spacing{1, 1, 1};
+  std::vector<Vec3> points;
+};
+VoxelNoiseSample sample_voxel_noise(const DenseGrid& raw, double iso);
+
 // `raw`: the voxels as read (their noise is measured there); `blur`: the Gaussian (standard
 // deviations in voxels per axis) that smoothed them into the field's coefficients.
+VolumeNoise volume_noise(const VoxelNoiseSample& raw, const BSplineField& field, double iso,
+                         int degree, const Vec3& blur = {0, 0, 0});
 VolumeNoise volume_noise(const DenseGrid& raw, const BSplineField& field, double iso, int degree,
                          const Vec3& blur = {0, 0, 0});
 
