@@ -169,6 +169,9 @@ struct BlockUnit {
 };
 
 constexpr int kSubCellsPerUnit = 4096;
+// Cells cut into more sub-cells than this are sampled on their own (a block's lattice, its
+// vertex values and edge samples stay small: at most about 18,000 vertices).
+constexpr int kMaxBlockSubCells = 27;
 
 // Blocks along one axis: runs of up to `run` cells, cut where a cell's upper plane as
 // cell_lattice computes it (lo + (hi - lo)) is not exactly its neighbour's lower one.
@@ -230,7 +233,7 @@ SeedSet find_seeds(const Surface& s, const SurfaceCells& cells, const SeedOption
     }
     if (empty) continue;
     const int layers_per_unit = std::max(1, kSubCellsPerUnit / std::max(1, sub[0] * sub[1]));
-    if (cut || layers_per_unit < sub[2]) {
+    if (cut || layers_per_unit < sub[2] || sub[0] * sub[1] * sub[2] > kMaxBlockSubCells) {
       for (int k0 = 0; k0 < sub[2]; k0 += layers_per_unit)
         layers.push_back({slots++, box, sub, k0, std::min(sub[2], k0 + layers_per_unit)});
       continue;
