@@ -19,3 +19,6 @@ target_include_directories(bench_confidence_calibration PRIVATE ${PROJECT_SOURCE
 target_link_libraries(bench_confidence_calibration PRIVATE ridges_run OpenVDB::openvdb ridges_warnings)
 add_executable(bench_scaling scaling.cpp)
 target_link_libraries(bench_scaling PRIVATE ridges_run ridges_warnings)
+add_executable(compare_results compare_results.cpp)
+target_include_directories(compare_results PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(compare_results PRIVATE ridges_extract nlohmann_json::nlohmann_json ridges_warnings)
