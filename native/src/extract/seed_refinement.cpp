@@ -52,7 +52,7 @@ Vec3 refine_crossing(const Surface& s, const CrossingSeed& cs) {
     if (!pr.point) break;
     guess = *pr.point;
     MongeJet m;
-    if (!compute_monge_jet(s.field->evaluate(guess, 4), s.interior, m)) break;
+    if (!compute_monge_jet(s.field->evaluate(guess, 3), s.interior, m)) break;
     const double phi = ridge_values(m, guess, cs.curvature, &cs.orient).phi;
     if ((phi < 0) == (flo < 0)) {
       lo = mid;

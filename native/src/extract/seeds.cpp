@@ -38,7 +38,7 @@ class UnitSeeds {
   LoopSample make_sample(Vec3 p) {
     LoopSample sample;
     sample.p = p;
-    sample.valid = compute_monge_jet(s_.field->evaluate(p, 4), s_.interior, sample.m) &&
+    sample.valid = compute_monge_jet(s_.field->evaluate(p, 3), s_.interior, sample.m) &&
                    sample.m.gradient_norm > o_.gradient_floor;
     ++out_->surface_samples;
     if (!sample.valid) {

@@ -16,7 +16,7 @@ std::optional<Vec3> locate_umbilic(const Surface& s, Vec3 start, double max_trav
   // Degenerate umbilics (singular Jacobian) converge only linearly: allow enough iterations.
   for (int it = 0; it < 100; ++it) {
     MongeJet m;
-    if (!compute_monge_jet(s.field->evaluate(p, 4), s.interior, m)) return std::nullopt;
+    if (!compute_monge_jet(s.field->evaluate(p, 3), s.interior, m)) return std::nullopt;
     const double scale = std::abs(m.k1) + std::abs(m.k2) + 1e-300;
     if (m.k1 - m.k2 < 1e-13 * scale) return p;
     const double j11 = m.b[0] - m.b[2], j12 = m.b[1] - m.b[3];
@@ -39,7 +39,7 @@ std::optional<Vec3> locate_umbilic(const Surface& s, Vec3 start, double max_trav
 std::vector<UmbilicRay> umbilic_rays(const Surface& s, Vec3 position, double radius) {
   std::vector<UmbilicRay> out;
   MongeJet m0;
-  if (!compute_monge_jet(s.field->evaluate(position, 4), s.interior, m0)) return out;
+  if (!compute_monge_jet(s.field->evaluate(position, 2), s.interior, m0)) return out;
   const Vec3 e1 = m0.t1, e2 = m0.t2;
   // Circle points in the tangent plane, not projected: phi off the surface is that of the level
   // set through the point, close enough to locate the sign changes; the corrector then puts each
@@ -52,7 +52,7 @@ std::vector<UmbilicRay> umbilic_rays(const Surface& s, Vec3 position, double rad
   std::vector<std::optional<MongeJet>> sampled(samples);
   for (int i = 0; i < samples; ++i) {
     MongeJet m;
-    if (compute_monge_jet(s.field->evaluate(circle_point(2 * M_PI * i / samples), 4), s.interior,
+    if (compute_monge_jet(s.field->evaluate(circle_point(2 * M_PI * i / samples), 3), s.interior,
                           m))
       sampled[i] = m;
   }
@@ -71,7 +71,7 @@ std::vector<UmbilicRay> umbilic_rays(const Surface& s, Vec3 position, double rad
     };
     auto phi_at = [&](double theta, Vec3& t) -> std::optional<double> {
       MongeJet m;
-      if (!compute_monge_jet(s.field->evaluate(circle_point(theta), 4), s.interior, m))
+      if (!compute_monge_jet(s.field->evaluate(circle_point(theta), 3), s.interior, m))
         return std::nullopt;
       return oriented_phi(m, t);
     };
@@ -131,7 +131,7 @@ Umbilic classify_umbilic(const Surface& s, Vec3 position, double radius) {
   Umbilic u;
   u.position = position;
   MongeJet m0;
-  if (!compute_monge_jet(s.field->evaluate(position, 4), s.interior, m0)) return u;
+  if (!compute_monge_jet(s.field->evaluate(position, 3), s.interior, m0)) return u;
   u.k = 0.5 * (m0.k1 + m0.k2);
   const Vec3 e1 = m0.t1, e2 = m0.t2;  // any tangent frame at the umbilic
 
@@ -145,7 +145,7 @@ Umbilic classify_umbilic(const Surface& s, Vec3 position, double radius) {
     const Vec3 start = position + radius * (std::cos(theta) * e1 + std::sin(theta) * e2);
     ProjectionResult r = try_project_to_surface(s, start);
     MongeJet m;
-    if (!r.point || !compute_monge_jet(s.field->evaluate(*r.point, 4), s.interior, m)) return u;
+    if (!r.point || !compute_monge_jet(s.field->evaluate(*r.point, 2), s.interior, m)) return u;
     const double angle = std::atan2(dot(m.t1, e2), dot(m.t1, e1));
     if (i < samples) psi[i] = angle;
     // sin(2 psi - 2 theta) vanishes where t1 or t2 points radially.
