@@ -142,10 +142,6 @@ class UnitSeeds {
   UnitResult* out_ = nullptr;
 };
 
-}  // namespace
-
-namespace {
-
 // A cell cut into more sub-cells than a unit takes, or cut down to the surface's extent: z layers
 // of it, sampled on their own.
 struct LayerUnit {
@@ -174,7 +170,7 @@ constexpr int kSubCellsPerUnit = 4096;
 constexpr int kMaxBlockSubCells = 27;
 
 // Blocks along one axis: runs of up to `run` cells, cut where a cell's upper plane as
-// cell_lattice computes it (lo + (hi - lo)) is not exactly its neighbour's lower one.
+// append_cell_planes computes it (lo + (hi - lo)) is not exactly its neighbour's lower one.
 struct AxisBlocks {
   std::vector<double> lo, hi;     // of each cell along the axis
   std::vector<int> block, start;  // block of each cell; first cell of each block
@@ -250,15 +246,9 @@ SeedSet find_seeds(const Surface& s, const SurfaceCells& cells, const SeedOption
       for (int a = 0; a < 3; ++a) {
         const AxisBlocks& ax = axes[a];
         const int first = ax.start[key[a]], last = ax.start[key[a] + 1];
-        for (int c = first; c < last; ++c) {
-          Box b;
-          b.lo[a] = ax.lo[c];
-          b.hi[a] = ax.hi[c];
-          std::vector<double> planes = cell_lattice(b, sub, 0, sub[2]).planes[a];
-          if (c + 1 < last) planes.pop_back();  // the next cell's first plane
-          block.lattice.planes[a].insert(block.lattice.planes[a].end(), planes.begin(),
-                                         planes.end());
-        }
+        for (int c = first; c < last; ++c)  // the next cell gives the shared plane
+          append_cell_planes(block.lattice.planes[a], ax.lo[c], ax.hi[c], sub[a], 0,
+                             c + 1 < last ? sub[a] - 1 : sub[a], a);
       }
       blocks.push_back(std::move(block));
     }

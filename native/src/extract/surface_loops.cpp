@@ -38,22 +38,25 @@ double edge_root(G&& g, double g0, double g1) {
 
 }  // namespace
 
+void append_cell_planes(std::vector<double>& planes, double lo, double hi, int n, int first,
+                        int last, int axis) {
+  const double size = hi - lo;
+  for (int idx = first; idx <= last; ++idx) {
+    if (idx == 0 || idx == n) {
+      planes.push_back(idx == 0 ? lo : lo + size);
+      continue;
+    }
+    const double golden = 0.6180339887498949;
+    const double jitter = 0.3 * (std::fmod(idx * golden + 0.37 * (axis + 1), 1.0) - 0.5);
+    planes.push_back(lo + (idx + jitter) / n * size);
+  }
+}
+
 SeedLattice cell_lattice(const Box& box, const Index3& subdivisions, int k0, int k1) {
   SeedLattice lattice;
-  const Vec3 lo = box.lo, size = box.size();
-  for (int a = 0; a < 3; ++a) {
-    const int n = subdivisions[a];
-    const int first = a == 2 ? k0 : 0, last = a == 2 ? k1 : n;
-    for (int idx = first; idx <= last; ++idx) {
-      if (idx == 0 || idx == n) {
-        lattice.planes[a].push_back(idx == 0 ? lo[a] : lo[a] + size[a]);
-        continue;
-      }
-      const double golden = 0.6180339887498949;
-      const double jitter = 0.3 * (std::fmod(idx * golden + 0.37 * (a + 1), 1.0) - 0.5);
-      lattice.planes[a].push_back(lo[a] + (idx + jitter) / n * size[a]);
-    }
-  }
+  for (int a = 0; a < 3; ++a)
+    append_cell_planes(lattice.planes[a], box.lo[a], box.hi[a], subdivisions[a], a == 2 ? k0 : 0,
+                       a == 2 ? k1 : subdivisions[a], a);
   return lattice;
 }
 

@@ -32,6 +32,10 @@ struct SeedLattice {
 // only. Interior planes are jittered by up to 15 % of a sub-cell, so that the symmetry planes of a
 // symmetric box (where ridges and umbilics like to sit) are not sampling planes.
 SeedLattice cell_lattice(const Box& box, const Index3& subdivisions, int k0, int k1);
+// The same along one axis: planes first..last of the n that cut [lo, hi], appended (a block of
+// cells strings its cells' planes together).
+void append_cell_planes(std::vector<double>& planes, double lo, double hi, int n, int first,
+                        int last, int axis);
 
 // Called once per lattice edge the surface crosses, with the surface point there.
 using MakeSample = std::function<LoopSample(Vec3 p)>;
