@@ -73,6 +73,12 @@ void run_extract(ExtractCommandOptions& o) {
   std::cerr << "ridges: " << result.ridges.size() << " ridges (" << points << " points), "
             << result.umbilics.size() << " umbilics in " << result.stats.seconds << " s (and "
             << run.load_seconds << " s reading the source and making its field)\n";
+  // What the confidence filter dropped, so an empty or thin result is not a silent one.
+  const ExtractionStats& st = result.stats;
+  if (st.ridges_below_confidence > 0 || st.umbilics_below_confidence > 0)
+    std::cerr << "ridges: " << st.ridges_below_confidence << " ridges and "
+              << st.umbilics_below_confidence << " umbilics below --min-confidence "
+              << request.options.min_confidence << " are not in the output (0 keeps them)\n";
   for (const std::string& note : run.notices) std::cerr << "ridges: note: " << note << '\n';
 }
 

@@ -290,6 +290,19 @@ class HostileInputTest(unittest.TestCase):
             r = run("extract", path, "-o", os.path.join(self.tmp.name, "r.json"))
             self.assertEqual(r.returncode, 0, kind + ": " + r.stderr)
 
+    def test_what_the_confidence_filter_drops_is_said(self):
+        path = self.write("octahedron.off", octahedron("off"))
+        out = os.path.join(self.tmp.name, "r.json")
+        r = run("extract", path, "-o", out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        hidden = json.load(open(out))["stats"]["below_confidence"]
+        self.assertGreater(hidden["ridges"], 0)  # a polyhedron's flat faces give weak ridges
+        self.assertIn(f"{hidden['ridges']} ridges and {hidden['umbilics']} umbilics below "
+                      "--min-confidence 0.5 are not in the output", r.stderr)
+        r = run("extract", path, "-o", out, "--min-confidence", "0")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("below --min-confidence", r.stderr)
+
     def test_memory_budget_refuses_up_front(self):
         # --max-memory bounds every source's plan: a mesh, a point cloud and a raw volume that
         # fit this machine are refused under a tiny budget, at once, naming the option.
