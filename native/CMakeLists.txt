@@ -28,6 +28,11 @@ ridges_library(ridges_field
   src/field/dense_grid.cpp
   src/field/bspline_model_file.cpp)
 target_link_libraries(ridges_field PUBLIC ridges_base)
+# Evaluation runs vectorised for AVX2 (RIDGES_CPU_CLONES) but without fused multiply-adds, so a
+# field's values and derivatives are the same on every x86 CPU and exact cancellations stay
+# exact (the zero gradient at a polynomial's centre).
+set_source_files_properties(src/field/bspline_field.cpp src/field/knot_vector.cpp
+  PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 ridges_library(ridges_fit src/fit/spline_fit.cpp src/fit/basis_contraction.cpp
   src/fit/surface_samples.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "ridges/cpu_clones.hpp"
 #include "ridges/error.hpp"
 
 namespace ridges {
@@ -90,7 +91,7 @@ void contract(const double* c, const double (*basis)[(kMaxOrder + 1) * kOrder], 
 // same order as above. Evaluation is a third of a CT head's run (the gather's copy alone was
 // 9 %).
 template <int N, int MO>
-void contract_fixed(const double* c, std::ptrdiff_t sy, std::ptrdiff_t sz,
+inline __attribute__((always_inline)) void contract_fixed(const double* c, std::ptrdiff_t sy, std::ptrdiff_t sz,
                     const double (*basis)[(kMaxOrder + 1) * kOrder], FieldJet& jet) {
   const double *bx = basis[0], *by = basis[1], *bz = basis[2];
   double t1[N][N][MO + 1];  // [k][j][a]
@@ -120,7 +121,7 @@ void contract_fixed(const double* c, std::ptrdiff_t sy, std::ptrdiff_t sz,
 }
 
 template <int N>
-void contract_fixed(int mo, const double* c, std::ptrdiff_t sy, std::ptrdiff_t sz,
+inline __attribute__((always_inline)) void contract_fixed(int mo, const double* c, std::ptrdiff_t sy, std::ptrdiff_t sz,
                     const double (*basis)[(kMaxOrder + 1) * kOrder], FieldJet& jet) {
   switch (mo) {
     case 0:
@@ -181,7 +182,7 @@ std::pair<double, double> bezier_range_fixed(const double* in, std::ptrdiff_t sy
 
 }  // namespace
 
-FieldJet BSplineField::evaluate(Vec3 p, int max_order) const {
+RIDGES_CPU_CLONES FieldJet BSplineField::evaluate(Vec3 p, int max_order) const {
   const int mo = std::clamp(max_order, 0, kMaxOrder);
   const int px = knots_[0].degree(), py = knots_[1].degree(), pz = knots_[2].degree();
   const int nx = px + 1, ny = py + 1, nz = pz + 1;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "ridges/cpu_clones.hpp"
 #include "ridges/error.hpp"
 
 namespace ridges {
@@ -152,7 +153,7 @@ int KnotVector::find_cell(double u) const {
 // One instantiation per basis size, so the loops have fixed bounds (evaluation calls this
 // three times per point; it was 13 % of a CT head's run with run-time bounds).
 template <int N>
-void KnotVector::basis_derivatives_n(int cell, double u, int max_order, double* out) const {
+inline __attribute__((always_inline)) void KnotVector::basis_derivatives_n(int cell, double u, int max_order, double* out) const {
   const int s = cell_spans_[cell];
   const double t = (2.0 * u - knots_[s] - knots_[s + 1]) / (knots_[s + 1] - knots_[s]);
   double powers[N];
@@ -171,7 +172,8 @@ void KnotVector::basis_derivatives_n(int cell, double u, int max_order, double* 
   }
 }
 
-void KnotVector::basis_derivatives(int cell, double u, int max_order, double* out) const {
+RIDGES_CPU_CLONES void KnotVector::basis_derivatives(int cell, double u, int max_order,
+                                                    double* out) const {
   switch (degree_ + 1) {
     case 2:
       return basis_derivatives_n<2>(cell, u, max_order, out);
