@@ -91,8 +91,9 @@ void contract(const double* c, const double (*basis)[(kMaxOrder + 1) * kOrder], 
 // same order as above. Evaluation is a third of a CT head's run (the gather's copy alone was
 // 9 %).
 template <int N, int MO>
-inline __attribute__((always_inline)) void contract_fixed(const double* c, std::ptrdiff_t sy, std::ptrdiff_t sz,
-                    const double (*basis)[(kMaxOrder + 1) * kOrder], FieldJet& jet) {
+inline __attribute__((always_inline)) void contract_fixed(
+    const double* c, std::ptrdiff_t sy, std::ptrdiff_t sz,
+    const double (*basis)[(kMaxOrder + 1) * kOrder], FieldJet& jet) {
   const double *bx = basis[0], *by = basis[1], *bz = basis[2];
   double t1[N][N][MO + 1];  // [k][j][a]
   for (int k = 0; k < N; ++k)
@@ -121,8 +122,9 @@ inline __attribute__((always_inline)) void contract_fixed(const double* c, std::
 }
 
 template <int N>
-inline __attribute__((always_inline)) void contract_fixed(int mo, const double* c, std::ptrdiff_t sy, std::ptrdiff_t sz,
-                    const double (*basis)[(kMaxOrder + 1) * kOrder], FieldJet& jet) {
+inline __attribute__((always_inline)) void contract_fixed(
+    int mo, const double* c, std::ptrdiff_t sy, std::ptrdiff_t sz,
+    const double (*basis)[(kMaxOrder + 1) * kOrder], FieldJet& jet) {
   switch (mo) {
     case 0:
       return contract_fixed<N, 0>(c, sy, sz, basis, jet);

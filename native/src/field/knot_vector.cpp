@@ -153,7 +153,9 @@ int KnotVector::find_cell(double u) const {
 // One instantiation per basis size, so the loops have fixed bounds (evaluation calls this
 // three times per point; it was 13 % of a CT head's run with run-time bounds).
 template <int N>
-inline __attribute__((always_inline)) void KnotVector::basis_derivatives_n(int cell, double u, int max_order, double* out) const {
+inline __attribute__((always_inline)) void KnotVector::basis_derivatives_n(int cell, double u,
+                                                                           int max_order,
+                                                                           double* out) const {
   const int s = cell_spans_[cell];
   const double t = (2.0 * u - knots_[s] - knots_[s + 1]) / (knots_[s + 1] - knots_[s]);
   double powers[N];
@@ -173,7 +175,7 @@ inline __attribute__((always_inline)) void KnotVector::basis_derivatives_n(int c
 }
 
 RIDGES_CPU_CLONES void KnotVector::basis_derivatives(int cell, double u, int max_order,
-                                                    double* out) const {
+                                                     double* out) const {
   switch (degree_ + 1) {
     case 2:
       return basis_derivatives_n<2>(cell, u, max_order, out);

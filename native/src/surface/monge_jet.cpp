@@ -117,7 +117,7 @@ bool compute_monge_jet(const FieldJet& jet, Interior interior, MongeJet& out) {
       for (int r = q; r < 3; ++r)
         M[a][q][r] = M[a][r][q] =
             T3(0, q, r) * u[a][0] + T3(1, q, r) * u[a][1] + T3(2, q, r) * u[a][2];
-  auto form = [](const double (&A)[3][3], Vec3 v, Vec3 w) {
+  auto form = [](const double(&A)[3][3], Vec3 v, Vec3 w) {
     double s = 0;
     for (int q = 0; q < 3; ++q) s += (A[q][0] * w[0] + A[q][1] * w[1] + A[q][2] * w[2]) * v[q];
     return s;
@@ -159,8 +159,8 @@ bool compute_monge_jet(const FieldJet& jet, Interior interior, MongeJet& out) {
   for (int i = 0; i < 2; ++i)
     for (int j = 0; j < 2; ++j)
       for (int k = 0; k < 2; ++k)
-        h3[i][j][k] = -(G3t[i + j + k] + Fn[i] * h2[j][k] + Fn[j] * h2[i][k] +
-                        Fn[k] * h2[i][j]) / F3;
+        h3[i][j][k] =
+            -(G3t[i + j + k] + Fn[i] * h2[j][k] + Fn[j] * h2[i][k] + Fn[k] * h2[i][j]) / F3;
   double h4[5];  // h4[m]: m slots t2
   for (int m = 0; m < 5; ++m) {
     const int idx[4] = {0 + (m > 3), 0 + (m > 2), 0 + (m > 1), 0 + (m > 0)};
@@ -169,8 +169,7 @@ bool compute_monge_jet(const FieldJet& jet, Interior interior, MongeJet& out) {
                        G3n[j + k] * h2[i][l] + G3n[j + l] * h2[i][k] + G3n[k + l] * h2[i][j];
     const double four =
         Fn[i] * h3[j][k][l] + Fn[j] * h3[i][k][l] + Fn[k] * h3[i][j][l] + Fn[l] * h3[i][j][k];
-    const double three =
-        Fn[2] * (h2[i][j] * h2[k][l] + h2[i][k] * h2[j][l] + h2[i][l] * h2[j][k]);
+    const double three = Fn[2] * (h2[i][j] * h2[k][l] + h2[i][k] * h2[j][l] + h2[i][l] * h2[j][k]);
     h4[m] = -(G4t[m] + six + four + three) / F3;
   }
 
