@@ -20,5 +20,5 @@ with tempfile.TemporaryDirectory() as tmp:
                            check=True, capture_output=True)
             times.append(time.perf_counter() - t0)
         print(f"{name:13s} whole process: median {statistics.median(times):.3f} s "
-              f"(min {min(times):.3f}, max {max(times):.3f}) over {runs} runs; target 2 s")
+              f"(min {min(times):.3f}, max {max(times):.3f}) over {runs} runs; target 0.2 s (issue 14)")
 PY

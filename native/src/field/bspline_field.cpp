@@ -199,13 +199,15 @@ RIDGES_CPU_CLONES FieldJet BSplineField::evaluate(Vec3 p, int max_order) const {
     first[a] = kv.cell_span(cell) - kv.degree();
   }
   FieldJet jet;
-  if (px == py && py == pz && px >= 3 && px <= 5) {
+  if (px == py && py == pz && px >= 3) {
     double block[kOrder * kOrder * kOrder];
     std::ptrdiff_t sy, sz;
     const double* c = cube_at(first, nx, block, sy, sz);
     if (px == 3) contract_fixed<4>(mo, c, sy, sz, basis, jet);
     if (px == 4) contract_fixed<5>(mo, c, sy, sz, basis, jet);
     if (px == 5) contract_fixed<6>(mo, c, sy, sz, basis, jet);
+    if (px == 6) contract_fixed<7>(mo, c, sy, sz, basis, jet);
+    if (px == 7) contract_fixed<8>(mo, c, sy, sz, basis, jet);
     return jet;
   }
   double c[kOrder * kOrder * kOrder];
