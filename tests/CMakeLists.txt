@@ -9,6 +9,7 @@ add_executable(ridges_tests
   test_monge_jet.cpp
   test_grid_convergence.cpp
   test_extraction.cpp
+  test_ridge_tracer.cpp
   test_stages.cpp
   test_real_data_in.cpp
   test_confidence_model.cpp

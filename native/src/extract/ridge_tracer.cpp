@@ -13,6 +13,17 @@ UmbilicSet::UmbilicSet(const std::vector<Umbilic>& umbilics, double radius)
     grid_.add(umbilics[i].position, static_cast<int>(i));
 }
 
+Vec3 predict_on_surface(const MongeJet& m, Vec3 p, Vec3 T, double geodesic_curvature, double h) {
+  const double c1 = dot(T, m.t1), c2 = dot(T, m.t2);
+  const double normal_curvature = m.k1 * c1 * c1 + m.k2 * c2 * c2;
+  const Vec3 bend = normal_curvature * m.normal + geodesic_curvature * cross(m.normal, T);
+  return p + h * T + (0.5 * h * h) * bend;
+}
+
+double geodesic_turning(Vec3 a, Vec3 b, Vec3 n, double length) {
+  return length > 0 ? std::atan2(dot(cross(a, b), n), dot(a, b)) / length : 0.0;
+}
+
 RidgeTracer::RidgeTracer(const Surface& s, const TraceSettings& settings,
                          const UmbilicSet& umbilics, const SegmentIndex& traced,
                          const RunControl& control)
@@ -82,6 +93,7 @@ RidgeTracer::Half RidgeTracer::trace_half(const RidgeJet& start, Vec3 direction,
   double travelled = 0;
   const double scale_floor = 1.0 / o_.diagonal;
   SegmentIndex own(o_.max_step);
+  double geodesic = 0;  // the ridge's, over the last step (unknown at the start)
   for (;;) {
     control_.check();
     if (static_cast<int>(half.points.size()) >= o_.max_points) {
@@ -98,7 +110,7 @@ RidgeTracer::Half RidgeTracer::trace_half(const RidgeJet& start, Vec3 direction,
     Vec3 next_tangent;
     double turn = 0;
     while (h >= o_.min_step) {
-      const Vec3 guess = cur.position + h * T;
+      const Vec3 guess = predict_on_surface(cur.m, cur.position, T, geodesic, h);
       if (!domain_.contains(guess)) {
         hit_boundary = true;
         h *= 0.5;
@@ -125,7 +137,9 @@ RidgeTracer::Half RidgeTracer::trace_half(const RidgeJet& start, Vec3 direction,
       half.end = hit_boundary ? EndReason::Boundary : EndReason::Degenerate;
       return half;
     }
-    travelled += norm(next.position - cur.position);
+    const double step_length = norm(next.position - cur.position);
+    travelled += step_length;
+    geodesic = geodesic_turning(T, next_tangent, cur.m.normal, step_length);
 
     // An umbilic ahead ends the ridge there: one that the ridge heads into (its tangent line
     // passes close by), not one it merely passes.
@@ -157,13 +171,22 @@ RidgeTracer::Half RidgeTracer::trace_half(const RidgeJet& start, Vec3 direction,
       half.end = EndReason::Degenerate;
       return half;
     }
-    // Back at the start: a closed ridge.
-    if (may_close && half.points.size() >= 3 &&
-        point_segment_distance(start.position, cur.position, next.position) < 0.25 * h) {
-      half.points.push_back(start);
-      half.closed = true;
-      half.end = EndReason::Closed;
-      return half;
+    // Back at the start: a closed ridge. Also when the step ends just short of the start, within
+    // the junction radius, once the own-junction test below would see the start (from the third
+    // group of points on): it would end the trace there, and the backward half would trace the
+    // whole loop again (the tangle had a loop of twice its length).
+    if (may_close && half.points.size() >= 3) {
+      const bool passes =
+          point_segment_distance(start.position, cur.position, next.position) < 0.25 * h;
+      const bool reaches =
+          half.points.size() / 8 >= 3 && norm(next.position - start.position) < o_.junction_radius;
+      if (passes || reaches) {
+        if (!passes) half.points.push_back(next);
+        half.points.push_back(start);
+        half.closed = true;
+        half.end = EndReason::Closed;
+        return half;
+      }
     }
     half.points.push_back(next);
     if (traced_.distance(next.position, o_.junction_radius) < o_.junction_radius) {
