@@ -245,6 +245,18 @@ TEST(Extraction, TangleIsConnectedAndSymmetric) {
       EXPECT_TRUE(ridge.ends[end] == EndReason::Closed || ridge.ends[end] == EndReason::Umbilic ||
                   ridge.ends[end] == EndReason::Junction)
           << to_string(ridge.ends[end]);
+  // Each ridge is traced once: no point comes back near another of the same ridge more than 32
+  // points away along it (cyclically for closed ones). A loop whose trace ended a step short of
+  // its start, as a junction with itself, used to be traced round again by the backward half.
+  for (const Ridge& ridge : r.ridges) {
+    const std::size_t n = ridge.points.size() - (ridge.closed ? 1 : 0);
+    std::size_t repeats = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j + 32 < i; ++j)
+        if ((!ridge.closed || n - (i - j) > 32) && norm(ridge.points[i] - ridge.points[j]) < 1e-3)
+          ++repeats;
+    EXPECT_EQ(repeats, 0u) << "a ridge of length " << ridge.length << " runs over itself";
+  }
   expect_points_meet_tolerance(s, r, 1e-6);
 }
 
