@@ -37,9 +37,9 @@ TracingResult trace_ridges(const Surface& s, const SeedSet& seeds,
     const double drop_radius = 0.1 * max_step;
     std::vector<Ridge>& traced = out.ridges[c];
     // Seeds within an umbilic's snapping radius belong to the ridges traced out of it.
-    auto near_umbilic = [&](Vec3 p) {
+    auto near_umbilic = [&](Vec3 p, double radius) {
       bool near = false;
-      umbilic_set.for_each_within(p, umbilic_radius, [&](const Umbilic&) { near = true; });
+      umbilic_set.for_each_within(p, radius, [&](const Umbilic&) { near = true; });
       return near;
     };
     auto on_traced = [&](Vec3 p) { return index.distance(p, drop_radius) < drop_radius; };
@@ -68,7 +68,7 @@ TracingResult trace_ridges(const Surface& s, const SeedSet& seeds,
       if (cp.curvature != curvature) continue;
       ++critical[c];
       std::optional<RidgeJet> r = tracer.correct(cp.position, Vec3{1, 0, 0});
-      if (!r || near_umbilic(r->position) || on_traced(r->position)) {
+      if (!r || near_umbilic(r->position, umbilic_radius) || on_traced(r->position)) {
         ++dropped[c];
         continue;
       }
@@ -86,8 +86,18 @@ TracingResult trace_ridges(const Surface& s, const SeedSet& seeds,
         continue;
       }
       const Vec3 guess = refine_crossing(s, cs);
+      const double bracket = norm(cs.b - cs.a);
+      // A corrected point farther than the bracket from the guess is dropped, so one whose guess
+      // lies well within an umbilic's radius is dropped whatever the corrector does: skip it (on
+      // the CT head 250,000 of the 281,000 crossing seeds corrected were dropped as near an
+      // umbilic; its 17,932 umbilics' radii cover most of the skull).
+      if (bracket < umbilic_radius &&
+          near_umbilic(guess, (umbilic_radius - bracket) * (1 - 1e-9))) {
+        ++dropped[c];
+        continue;
+      }
       std::optional<RidgeJet> r = tracer.correct(guess, cs.orient);
-      if (!r || norm(r->position - guess) > norm(cs.b - cs.a) || near_umbilic(r->position) ||
+      if (!r || norm(r->position - guess) > bracket || near_umbilic(r->position, umbilic_radius) ||
           on_traced(r->position)) {
         ++dropped[c];
         continue;
