@@ -79,6 +79,11 @@ Vec3 RidgeTracer::tangent(const RidgeJet& r, Vec3 previous) const {
 }
 
 namespace {
+// A trace's own segments are indexed in groups of this many points; it may run into its own
+// earlier part from this group on (the current and previous groups never count).
+constexpr std::size_t kOwnGroupPoints = 8;
+constexpr std::size_t kOwnFirstGroup = 3;
+
 double angle_between(Vec3 a, Vec3 b) {
   return std::atan2(norm(cross(a, b)), dot(a, b));
 }
@@ -178,8 +183,8 @@ RidgeTracer::Half RidgeTracer::trace_half(const RidgeJet& start, Vec3 direction,
     if (may_close && half.points.size() >= 3) {
       const bool passes =
           point_segment_distance(start.position, cur.position, next.position) < 0.25 * h;
-      const bool reaches =
-          half.points.size() / 8 >= 3 && norm(next.position - start.position) < o_.junction_radius;
+      const bool reaches = half.points.size() / kOwnGroupPoints >= kOwnFirstGroup &&
+                           norm(next.position - start.position) < o_.junction_radius;
       if (passes || reaches) {
         if (!passes) half.points.push_back(next);
         half.points.push_back(start);
@@ -193,10 +198,9 @@ RidgeTracer::Half RidgeTracer::trace_half(const RidgeJet& start, Vec3 direction,
       half.end = EndReason::Junction;
       return half;
     }
-    // Running into its own earlier part (a ridge wandering where directions are ill-defined):
-    // segments are grouped by 8 points, the current and previous groups excluded.
-    const int group = static_cast<int>(half.points.size()) / 8;
-    if (group >= 3 &&
+    // Running into its own earlier part (a ridge wandering where directions are ill-defined).
+    const int group = static_cast<int>(half.points.size() / kOwnGroupPoints);
+    if (group >= static_cast<int>(kOwnFirstGroup) &&
         own.distance(next.position, o_.junction_radius, group - 1) < o_.junction_radius) {
       half.end = EndReason::Junction;
       return half;
