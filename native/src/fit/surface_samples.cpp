@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <unordered_map>
 
 #include "ridges/error.hpp"
 
@@ -22,6 +23,23 @@ Vec3 phong(Vec3 flat, const std::array<double, 3>& b, const std::array<Vec3, 3>&
   for (int k = 0; k < 3; ++k) projected = projected + b[k] * (flat - dot(flat - v[k], n[k]) * n[k]);
   return (1 - kShape) * flat + kShape * projected;
 }
+
+// A lattice point on a triangle's edge, named by the edge (its vertices in ascending order),
+// the edge's lattice size and the point's place along it from the first vertex. The triangle on
+// the other side of the edge computes the same point when its lattice has the same size.
+struct EdgePoint {
+  std::int32_t lo, hi;
+  int size, index;
+  bool operator==(const EdgePoint&) const = default;
+};
+struct EdgePointHash {
+  std::size_t operator()(const EdgePoint& e) const {
+    std::size_t h = static_cast<std::uint32_t>(e.lo);
+    h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(e.hi);
+    h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(e.size << 16 | e.index);
+    return h ^ (h >> 29);
+  }
+};
 
 double corner_angle(Vec3 a, Vec3 b, Vec3 c) {  // at a
   const Vec3 u = b - a, v = c - a;
@@ -81,11 +99,19 @@ std::vector<FitSample> sample_mesh(const std::vector<Vec3>& vertices,
     return norm(sum) > 0 ? normalized(sum) : face_normal[f];
   };
 
-  // Lattice points inside a triangle or on its edges are its own; vertices are shared, so they
-  // are gathered once with the weight of all their triangles' shares (a fine mesh, whose
-  // triangles are smaller than the spacing, is sampled at its vertices only).
+  // Lattice points inside a triangle are its own. Vertices are shared, so they are gathered
+  // once with the weight of all their triangles' shares (a fine mesh, whose triangles are
+  // smaller than the spacing, is sampled at its vertices only); so are the points on an edge
+  // whose two triangles have lattices of one size and agree on the point (not across a crease,
+  // where each side's corner normals bend its own Phong edge). The same energy with a third
+  // fewer samples on the camel: every sample costs the fit a third-order jet per iteration.
   std::vector<FitSample> samples;
   samples.reserve(static_cast<std::size_t>(total / 3) + nv);
+  std::unordered_map<EdgePoint, std::size_t, EdgePointHash> on_edge;
+  const double same_place = 1e-9 * options.spacing;
+  auto edge_point = [&](std::int32_t a, std::int32_t b, int m, int from_a) {
+    return a < b ? EdgePoint{a, b, m, from_a} : EdgePoint{b, a, m, m - from_a};
+  };
   std::vector<double> vertex_weight(nv, 0.0);
   std::vector<Vec3> vertex_normal(nv);
   for (std::size_t f = 0; f < nf; ++f) {
@@ -106,7 +132,24 @@ std::vector<FitSample> sample_mesh(const std::vector<Vec3>& vertices,
         const Vec3 p =
             phong(flat, {w, u, v}, {vertices[t[0]], vertices[t[1]], vertices[t[2]]}, corner);
         const Vec3 n = w * corner[0] + u * corner[1] + v * corner[2];
-        samples.push_back({p, norm(n) > 0 ? normalized(n) : face_normal[f], weight});
+        const FitSample sample{p, norm(n) > 0 ? normalized(n) : face_normal[f], weight};
+        if (i > 0 && j > 0 && i + j < m) {
+          samples.push_back(sample);
+          continue;
+        }
+        const EdgePoint key = j == 0   ? edge_point(t[0], t[1], m, i)
+                              : i == 0 ? edge_point(t[0], t[2], m, j)
+                                       : edge_point(t[1], t[2], m, j);
+        const auto [it, fresh] = on_edge.try_emplace(key, samples.size());
+        if (!fresh) {
+          FitSample& twin = samples[it->second];
+          if (norm(twin.position - sample.position) <= same_place &&
+              dot(twin.normal, sample.normal) >= 1 - 1e-12) {
+            twin.weight += weight;
+            continue;
+          }
+        }
+        samples.push_back(sample);
       }
   }
   for (std::size_t v = 0; v < nv; ++v)
