@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <tuple>
 
 #include "ridges/extract/confidence.hpp"
 #include "ridges/extract/extract_ridges.hpp"
@@ -13,6 +15,7 @@
 #include "ridges/fit/mesh_measures.hpp"
 #include "ridges/fit/point_samples.hpp"
 #include "ridges/fit/spline_fit.hpp"
+#include "ridges/fit/surface_samples.hpp"
 #include "ridges/readers/mesh_source.hpp"
 #include "ridges/run/extraction_run.hpp"
 #include "ridges/run/placement.hpp"
@@ -421,6 +424,50 @@ TriangleMesh cube_mesh() {
   cube.faces = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
                 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
   return cube;
+}
+
+// A mesh's samples stand for its area once: a point on an edge that both its triangles' lattices
+// have is one sample with both shares on a smooth mesh (the ellipsoid: no two samples at one
+// place with one normal; its marching-cubes mesh has a few distinct vertices at one place,
+// which keep their own normals); across a crease (the cube's edges, where each face keeps its
+// own normal) each side keeps its own.
+TEST(SurfaceSamples, SharedEdgePointsAreOneSampleExceptAcrossACrease) {
+  for (const TriangleMesh& mesh : {test::meshed_ellipsoid(3, 2, 1, 30), cube_mesh()}) {
+    const std::vector<Vec3> v = vertices_of(mesh);
+    const std::vector<std::array<std::int32_t, 3>> t = test::triangles_of(mesh);
+    const bool cube = v.size() == 8;
+    MeshSamplingOptions options;
+    options.spacing = cube ? 0.5 : 0.12;  // lattices of 2..6 per triangle on the ellipsoid
+    const std::vector<FitSample> samples = sample_mesh(v, t, options);
+    double area = 0, weight = 0;
+    for (const auto& f : t) area += 0.5 * norm(cross(v[f[1]] - v[f[0]], v[f[2]] - v[f[0]]));
+    for (const FitSample& s : samples) weight += s.weight;
+    EXPECT_NEAR(weight, area, 1e-9 * area);
+    std::vector<std::size_t> order(samples.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      const Vec3 &p = samples[a].position, &q = samples[b].position;
+      return std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z);
+    });
+    int twins = 0, crease_twins = 0;
+    for (std::size_t i = 0; i + 1 < order.size(); ++i)
+      for (std::size_t j = i + 1; j < order.size(); ++j) {
+        const FitSample &a = samples[order[i]], &b = samples[order[j]];
+        if (b.position.x - a.position.x > 1e-6) break;
+        if (norm(a.position - b.position) > 1e-6) continue;
+        const double turn = dot(a.normal, b.normal);
+        twins += turn > 1 - 1e-9;
+        crease_twins += turn < 0.5;
+      }
+    if (cube) {
+      // Spacing 0.5: every triangle's lattice is 6 (its diagonal is 2.8 long), so each of the 12
+      // edges has 5 points inside, one per face on either side; the diagonals' are merged.
+      EXPECT_EQ(crease_twins, 12 * 5);
+      EXPECT_EQ(twins, 0);
+    } else {
+      EXPECT_EQ(twins, 0);
+    }
+  }
 }
 
 // Every size the field takes from the mesh (its scale, knots, noise cap) is rotation invariant:

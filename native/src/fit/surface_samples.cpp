@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 #include <unordered_map>
 
 #include "ridges/error.hpp"
@@ -24,9 +25,11 @@ Vec3 phong(Vec3 flat, const std::array<double, 3>& b, const std::array<Vec3, 3>&
   return (1 - kShape) * flat + kShape * projected;
 }
 
-// A lattice point on a triangle's edge, named by the edge (its vertices in ascending order),
-// the edge's lattice size and the point's place along it from the first vertex. The triangle on
-// the other side of the edge computes the same point when its lattice has the same size.
+// A lattice point on a triangle's edge, named by the edge (its vertices in ascending order) and
+// its place along it from the first vertex, the fraction index / size in lowest terms. The
+// triangle on the other side computes the same point where its lattice has that fraction too
+// (lattices of 2 and 4 share the midpoint: i / m is correctly rounded, so equal fractions give
+// equal barycentric weights).
 struct EdgePoint {
   std::int32_t lo, hi;
   int size, index;
@@ -102,7 +105,7 @@ std::vector<FitSample> sample_mesh(const std::vector<Vec3>& vertices,
   // Lattice points inside a triangle are its own. Vertices are shared, so they are gathered
   // once with the weight of all their triangles' shares (a fine mesh, whose triangles are
   // smaller than the spacing, is sampled at its vertices only); so are the points on an edge
-  // whose two triangles have lattices of one size and agree on the point (not across a crease,
+  // that both its triangles' lattices have and agree on (not across a crease,
   // where each side's corner normals bend its own Phong edge). The same energy with a third
   // fewer samples on the camel: every sample costs the fit a third-order jet per iteration.
   std::vector<FitSample> samples;
@@ -110,7 +113,8 @@ std::vector<FitSample> sample_mesh(const std::vector<Vec3>& vertices,
   std::unordered_map<EdgePoint, std::size_t, EdgePointHash> on_edge;
   const double same_place = 1e-9 * options.spacing;
   auto edge_point = [&](std::int32_t a, std::int32_t b, int m, int from_a) {
-    return a < b ? EdgePoint{a, b, m, from_a} : EdgePoint{b, a, m, m - from_a};
+    const int g = std::gcd(m, from_a);
+    return a < b ? EdgePoint{a, b, m / g, from_a / g} : EdgePoint{b, a, m / g, (m - from_a) / g};
   };
   std::vector<double> vertex_weight(nv, 0.0);
   std::vector<Vec3> vertex_normal(nv);
