@@ -155,16 +155,19 @@ FittedField fit_halving(
     const RunControl& control,
     const std::function<FittedField(const MeshScales&, const RunControl&,
                                     std::function<bool(const SplineFitReport&)>)>& fit_at) {
-  const auto strays = [noise](const SplineFitReport& r, double margin = 1) {
-    return r.lost_share > margin * kLostShare ||
-           r.rms_offset > margin * kDetailRatio * std::max(noise, 1e-300);
+  const auto strays = [noise](const SplineFitReport& r, double lost_margin = 1,
+                              double detail_margin = 1) {
+    return r.lost_share > lost_margin * kLostShare ||
+           r.rms_offset > detail_margin * kDetailRatio * std::max(noise, 1e-300);
   };
   const auto may_halve = [&](const MeshScales& s) {
     return spec.scale <= 0 && spec.resolution <= 0 && finest.feature < s.feature;
   };
   const auto give_up = [&](const MeshScales& s) -> std::function<bool(const SplineFitReport&)> {
     if (!may_halve(s)) return {};
-    return [strays](const SplineFitReport& r) { return strays(r, 2); };
+    return [strays](const SplineFitReport& r) {
+      return strays(r, kGiveUpLostMargin, kGiveUpDetailMargin);
+    };
   };
   FittedField fit = fit_at(scales, control.part(0, 0.5), give_up(scales));
   for (double part = 0.5; may_halve(scales) && (fit.report.gave_up || strays(fit.report));) {

@@ -39,9 +39,17 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
 // the default (no --scale, no --resolution) and above `finest`, at half the feature scale: it
 // strays when it lost parts (thin legs, fingers, ears: more than kLostShare of the samples'
 // weight far from it) or detail (rms offset above kDetailRatio times `noise`). A fit that will
-// be retried gives up early when it strays by twice that (SplineFitOptions::give_up; after a few
-// iterations the offsets are within a few % of the converged ones). `scales` ends as the last
-// fit's; `size` is the model's (mesh_grids.hpp).
+// be retried gives up early (SplineFitOptions::give_up) when it strays by the margins below.
+// `scales` ends as the last fit's; `size` is the model's (mesh_grids.hpp).
+//
+// Measured after 20 iterations (SplineFitOptions::give_up_check), against the converged fit:
+// the fits that went on to stray had rms offsets 1-4 % above their converged ones, at 1.14-1.46
+// times the limit (fandisk, moai, Max Planck, armadillo; 74-80 iterations each, wasted); those
+// that did not were at most 0.77 times the limit (bunny), and dropped by up to a third after
+// it (the camel's last fit, still pulling in its legs). The lost share falls tenfold after
+// the check on the camel (1.1e-3 to 1.2e-4), so it keeps a margin of 2.
+inline constexpr double kGiveUpDetailMargin = 1.1;
+inline constexpr double kGiveUpLostMargin = 2;
 FittedField fit_halving(
     MeshScales& scales, const MeshScales& finest, const SourceSpec& spec, double size, double noise,
     const RunControl& control,
