@@ -118,7 +118,7 @@ TEST(SplineFit, GivesUpEarlyOnlyWhenItWouldStrayAtTheEnd) {
     thin.options.give_up = clearly_lost;
     const SplineFitReport early = fit_spline(thin.grid, thin.samples, thin.options);
     EXPECT_TRUE(early.gave_up);
-    EXPECT_EQ(early.iterations, thin.options.give_up_check);
+    EXPECT_EQ(early.iterations, thin.options.give_up_checks.back());
     EXPECT_GT(end.iterations, early.iterations);
     EXPECT_GT(end.lost_share, 1e-3);
     // Measured: lost share 0.1 both, rms offset 0.1200 against 0.1189 at the end.
@@ -135,6 +135,27 @@ TEST(SplineFit, GivesUpEarlyOnlyWhenItWouldStrayAtTheEnd) {
     EXPECT_LT(a.lost_share, 1e-3);
     EXPECT_EQ(a.iterations, b.iterations);
     EXPECT_EQ(plain.values, thick.grid.values);  // the check changes nothing it does not stop
+  }
+  {
+    // Checks after 5 and 20 iterations, as mesh_field makes them: the thin tube gives up at
+    // the first (lost share 0.1 against 4e-3), the thick one runs to the end unchanged.
+    const auto lost_by_check = [](const SplineFitReport& r) {
+      return r.lost_share > (r.iterations < 20 ? 4e-3 : 2e-3);
+    };
+    TorusFit thin(1.0, 0.06, 0.9), thick(1.0, 0.45, 0.3);
+    FitGrid plain = thick.grid;
+    const SplineFitReport a = fit_spline(plain, thick.samples, thick.options);
+    for (TorusFit* t : {&thin, &thick}) {
+      t->options.give_up = lost_by_check;
+      t->options.give_up_checks = {5, 20};
+    }
+    const SplineFitReport early = fit_spline(thin.grid, thin.samples, thin.options);
+    EXPECT_TRUE(early.gave_up);
+    EXPECT_EQ(early.iterations, 5);
+    const SplineFitReport b = fit_spline(thick.grid, thick.samples, thick.options);
+    EXPECT_FALSE(b.gave_up);
+    EXPECT_EQ(a.iterations, b.iterations);
+    EXPECT_EQ(plain.values, thick.grid.values);
   }
 }
 

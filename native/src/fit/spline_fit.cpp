@@ -405,7 +405,9 @@ SplineFitReport solve_level(FitGrid& grid, const std::vector<FitSample>& samples
     for (std::size_t i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
     report.iterations = it + 1;
     control.report("fitting the field", static_cast<double>(report.iterations) / iterations);
-    if (options.give_up && report.iterations == options.give_up_check &&
+    if (options.give_up &&
+        std::find(options.give_up_checks.begin(), options.give_up_checks.end(),
+                  report.iterations) != options.give_up_checks.end() &&
         residual > options.tolerance * rhs_norm) {
       // The iterate in place, the free start values kept aside to be put back exactly.
       const std::vector<std::size_t>& free = problem.free_indices();

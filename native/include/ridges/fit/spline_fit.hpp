@@ -68,12 +68,14 @@ struct SplineFitOptions {
   int max_iterations = 80;
   double tolerance = 1e-4;  // relative residual of the normal equations
   // A caller that retries at a finer scale when the fit strays (lost parts, lost detail) can
-  // stop a fit early: after `give_up_check` iterations the offsets are measured, and when
-  // give_up(report) says so the fit ends there, with SplineFitReport::gave_up. From a distance
-  // field the offsets are by then near the converged ones (within 1 % on a thin torus), not
-  // above them: give up with a margin over the thresholds the retry uses.
+  // stop a fit early: after each of `give_up_checks` iterations the offsets are measured, and
+  // when give_up(report) says so (report.iterations tells which check) the fit ends there, with
+  // SplineFitReport::gave_up. From a distance field the offsets after 20 iterations are near
+  // the converged ones (within 1 % on a thin torus, 1-4 % on the shared meshes), not above
+  // them; after 5 they are up to twice those: give up with a margin over the thresholds the
+  // retry uses, a wider one at the first check.
   std::function<bool(const SplineFitReport&)> give_up;
-  int give_up_check = 20;
+  std::vector<int> give_up_checks = {20};
 };
 
 // The levels of the solver (nested iteration: each level starts from the next coarser one's
