@@ -137,8 +137,8 @@ TEST(SplineFit, GivesUpEarlyOnlyWhenItWouldStrayAtTheEnd) {
     EXPECT_EQ(plain.values, thick.grid.values);  // the check changes nothing it does not stop
   }
   {
-    // Checks after 5 and 20 iterations, as mesh_field makes them: the thin tube gives up at
-    // the first (lost share 0.1 against 4e-3), the thick one runs to the end unchanged.
+    // Two checks, after 5 and 20 iterations: the thin tube gives up at the first (lost share
+    // 0.1 against 4e-3), the thick one runs to the end unchanged.
     const auto lost_by_check = [](const SplineFitReport& r) {
       return r.lost_share > (r.iterations < 20 ? 4e-3 : 2e-3);
     };

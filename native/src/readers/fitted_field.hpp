@@ -42,19 +42,21 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
 // be retried gives up early (SplineFitOptions::give_up) when it strays by the margins below.
 // `scales` ends as the last fit's; `size` is the model's (mesh_grids.hpp).
 //
-// The margins, measured against the converged fits on the shared meshes and the kitten cloud
+// The margins, measured against the converged fits on the shared meshes, the kitten cloud,
+// Blender's primitives and a 192 x 96 UV sphere scaled to the ellipsoid 3, 2, 1
 // (SplineFitOptions::give_up_checks: after kEarlyCheck and kLateCheck iterations):
-// - After 20, the fits that went on to stray had rms offsets 1-4 % above their converged ones,
-//   at 1.14-1.46 times the limit (fandisk, moai, Max Planck, armadillo; 74-80 iterations each,
-//   wasted with a margin of 2); those that did not were at most 0.77 times the limit (bunny)
-//   and dropped by up to a third after it (the camel's last fit, still pulling in its legs).
-//   The lost share falls tenfold after it on the camel (1.1e-3 to 1.2e-4): margin 2.
-// - After 5, straying fits were 1.9-24 times the detail limit (Max Planck's 1.9 is caught at
-//   20), continuing ones at most 0.98 (Max Planck's last fit); continuing fits had lost shares
-//   up to 1.85 times the limit.
-inline constexpr int kEarlyCheck = 5, kLateCheck = 20;
-inline constexpr double kEarlyDetailMargin = 2, kEarlyLostMargin = 4;
-inline constexpr double kLateDetailMargin = 1.1, kLateLostMargin = 2;
+// - After 20, rms offsets were still up to a third above the converged ones (the camel's last
+//   fit, pulling in its legs; the UV ellipsoid, from a distance field on knots three times its
+//   edges). Only a clear stray stops there (twice either limit).
+// - After 30, every fit was within 5 % of its converged rms offset. Those that went on to
+//   stray were at 1.11-1.47 times the limit (fandisk, moai, Max Planck, armadillo: each ran
+//   74-80 iterations for nothing with the check at 20 alone); those that did not, at most 0.77
+//   (bunny). Lost shares of continuing fits were at most 0.64 times their limit.
+// (A check after 5 iterations, tried: the UV ellipsoid's accepted fit was 3x the limit there and
+// 0.47x at the end.)
+inline constexpr int kEarlyCheck = 20, kLateCheck = 30;
+inline constexpr double kEarlyDetailMargin = 2, kEarlyLostMargin = 2;
+inline constexpr double kLateDetailMargin = 1.05, kLateLostMargin = 1.5;
 FittedField fit_halving(
     MeshScales& scales, const MeshScales& finest, const SourceSpec& spec, double size, double noise,
     const RunControl& control,

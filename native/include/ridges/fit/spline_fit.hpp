@@ -70,10 +70,9 @@ struct SplineFitOptions {
   // A caller that retries at a finer scale when the fit strays (lost parts, lost detail) can
   // stop a fit early: after each of `give_up_checks` iterations the offsets are measured, and
   // when give_up(report) says so (report.iterations tells which check) the fit ends there, with
-  // SplineFitReport::gave_up. From a distance field the offsets after 20 iterations are near
-  // the converged ones (within 1 % on a thin torus, 1-4 % on the shared meshes), not above
-  // them; after 5 they are up to twice those: give up with a margin over the thresholds the
-  // retry uses, a wider one at the first check.
+  // SplineFitReport::gave_up. From a distance field the offsets after 20 iterations can still
+  // be a third above the converged ones, after 30 within 5 % (fitted_field.hpp): give up with a
+  // margin over the thresholds the retry uses.
   std::function<bool(const SplineFitReport&)> give_up;
   std::vector<int> give_up_checks = {20};
 };
