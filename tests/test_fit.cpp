@@ -491,6 +491,48 @@ TEST(SurfaceSamples, SharedEdgePointsAreOneSampleExceptAcrossACrease) {
   }
 }
 
+// Phong points with shape factor 1/2 lie on a sphere through the vertices to second order: the
+// flat triangle sags by sum b_i b_j |p_i - p_j|^2 / 2R, and the projections onto the corners'
+// tangent planes add twice that (3/4, Boubekeur and Alexa's choice for display, overshoots by
+// half the sag: a coarse mesh's fit then curves every facet 1.5 times and creases at its
+// vertices, which gave a subdivided cube two crests beside each edge).
+TEST(SurfaceSamples, PhongPointsLieOnACoarselyMeshedSphere) {
+  TriangleMesh mesh = test::meshed_ellipsoid(1, 1, 1, 12);
+  std::vector<Vec3> v = vertices_of(mesh);
+  for (Vec3& p : v) p = normalized(p);
+  const std::vector<std::array<std::int32_t, 3>> t = test::triangles_of(mesh);
+  MeshSamplingOptions options;
+  options.spacing = 0.05;  // about four lattice steps per edge
+  double flat2 = 0, phong2 = 0;
+  std::size_t count = 0;
+  for (const FitSample& s : sample_mesh(v, t, options)) {
+    double sag = 0;
+    // The flat point's sag: its distance below the sphere, from the nearest triangle's plane
+    // (the samples do not say which triangle they came from; the Phong offset is along the
+    // normal, so the flat point is the sample moved back onto the chord plane).
+    const double r = norm(s.position);
+    if (std::abs(r - 1) < 1e-12) continue;  // a vertex
+    for (const auto& f : t) {
+      const Vec3 n = normalized(cross(v[f[1]] - v[f[0]], v[f[2]] - v[f[0]]));
+      const double d = dot(v[f[0]], n);  // the plane's distance from the centre
+      const Vec3 q = (d / dot(normalized(s.position), n)) * normalized(s.position);
+      const Vec3 b0 = cross(v[f[1]] - q, v[f[2]] - q), b1 = cross(v[f[2]] - q, v[f[0]] - q),
+                 b2 = cross(v[f[0]] - q, v[f[1]] - q);
+      if (dot(b0, n) >= -1e-12 && dot(b1, n) >= -1e-12 && dot(b2, n) >= -1e-12) {
+        sag = 1 - norm(q);
+        break;
+      }
+    }
+    flat2 += sag * sag;
+    phong2 += (r - 1) * (r - 1);
+    ++count;
+  }
+  ASSERT_GT(count, 1000u);
+  const double flat = std::sqrt(flat2 / count), phong = std::sqrt(phong2 / count);
+  // Measured: flat 3.8e-3, Phong 3.2e-4 (from the corner normals' error); 1.7e-3 at 3/4.
+  EXPECT_LT(phong, 0.1 * flat);
+}
+
 // Every size the field takes from the mesh (its scale, knots, noise cap) is rotation invariant:
 // a cube's bounding box is 1.7x longer along a diagonal, and with it the scale was.
 TEST(MeshFit, FeatureScaleAndNoiseDoNotTurnWithTheMesh) {

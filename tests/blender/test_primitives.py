@@ -1,6 +1,7 @@
 """Blender's primitives, exported to OBJ by Blender itself, through `ridges extract` at its
 defaults: spheres have no ridges and say so; the default cube has crests along its 12 edges
-and nowhere else; Suzanne, an open mesh, is closed by its winding number.
+and nowhere else, and so has the cube with Subdivision Surface 3; Suzanne, an open mesh, is
+closed by its winding number.
     python3 test_primitives.py BLENDER RIDGES_CLI"""
 import json
 import os
@@ -50,6 +51,29 @@ def edge_crests(ridges, near=0.1, bins=32):
     return [round(sum(h) / bins, 2) for h in hit], stray, crest
 
 
+def subdivided_cube_crests(ridges):
+    """Blender's default cube with Subdivision Surface 3 is nearly round (faces at 0.84, edge
+    midpoints at 0.61, 0.61, corners at 0.5, 0.5, 0.5); its edge crests lie in the cube's
+    diagonal planes by symmetry. For each of the 12 edges, whether a max ridge runs through its
+    midpoint in its diagonal plane (|a| = |b| within 0.03 along the whole ridge, the third
+    coordinate 0 within 0.05 somewhere); and the share of all ridge length on such ridges."""
+    found, on, total = set(), 0.0, 0.0
+    for r in ridges:
+        pts = r["points"]
+        length = sum(sum((p[k] - q[k]) ** 2 for k in range(3)) ** 0.5 for p, q in zip(pts, pts[1:]))
+        total += length
+        if r["curvature"] != "max":
+            continue
+        mid = pts[len(pts) // 2]
+        axis = min(range(3), key=lambda k: abs(mid[k]))
+        a, b = [k for k in range(3) if k != axis]
+        if all(abs(abs(p[a]) - abs(p[b])) < 0.03 and min(abs(p[a]), abs(p[b])) > 0.45
+               for p in pts) and min(abs(p[axis]) for p in pts) < 0.05:
+            found.add((axis, mid[a] > 0, mid[b] > 0))
+            on += length
+    return len(found), on / total if total else 0.0
+
+
 def main():
     blender, cli = sys.argv[1], sys.argv[2]
     with tempfile.TemporaryDirectory() as tmp:
@@ -57,7 +81,7 @@ def main():
                         os.path.join(HERE, "export_primitives.py"), "--", tmp],
                        check=True, capture_output=True, timeout=300)
         failures = []
-        for name in ("uv_sphere", "ico_sphere", "cube", "suzanne"):
+        for name in ("uv_sphere", "ico_sphere", "cube", "cube_subsurf", "suzanne"):
             out = os.path.join(tmp, name + ".json")
             run = subprocess.run([cli, "extract", os.path.join(tmp, name + ".obj"), "-o", out],
                                  capture_output=True, text=True, timeout=300)
@@ -82,6 +106,11 @@ def main():
                     failures.append(f"suzanne: fell back to a shell: {notes}")
                 if not 10 <= len(ridges) <= 1000:
                     failures.append(f"suzanne: {len(ridges)} ridges")
+            elif name == "cube_subsurf":
+                edges, share = subdivided_cube_crests(ridges)
+                if edges < 12 or share < 0.9:
+                    failures.append(f"cube_subsurf: crests through {edges} of its 12 edge "
+                                    f"midpoints, {share:.2f} of the ridge length on them")
             else:
                 coverage, stray, crest = edge_crests(ridges)
                 if min(coverage) < 0.9 or stray > 0.02 * crest:

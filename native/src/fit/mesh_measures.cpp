@@ -7,7 +7,10 @@ namespace ridges {
 
 namespace {
 // The umbrella's normal part is about e^2 k / 2; a flat triangle lies e^2 k / 8 from the
-// surface through its vertices, a Phong triangle (surface_samples.cpp) about a quarter of that.
+// surface through its vertices, a Phong triangle (surface_samples.cpp) a quarter of that at
+// shape factor 3/4, when this was set. At 1/2 the second-order part cancels and what is left
+// comes from the corner normals' error (a tenth of the flat sag on a coarse sphere): the term
+// is now an upper bound, not re-measured.
 constexpr double kFacetShare = 16;
 constexpr double kWhiteNoiseGain =
     1.36;  // sqrt of the squared weights of the umbrella twice, valence 6

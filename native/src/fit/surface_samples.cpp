@@ -14,12 +14,15 @@ namespace {
 constexpr double kMaxSamples = 4e7;  // about 2.6 GB of samples and their basis functions
 
 // Phong tessellation (Boubekeur & Alexa 2008): the flat point blended with its projections on
-// the corners' tangent planes. A finely meshed sphere's triangles bulge onto the sphere (their
-// flat interiors would be sampling noise of e^2 k / 8); faces of a crease keep their normal and
-// stay flat.
+// the corners' tangent planes. A meshed sphere's triangles bulge onto the sphere (their flat
+// interiors would be sampling noise of e^2 k / 8); faces of a crease keep their normal and stay
+// flat. Shape factor 1/2, not their 3/4: the projections lift the flat point by twice its sag,
+// so 1/2 puts it on the surface through the vertices to second order, where 3/4 overshoots by
+// half the sag (every facet of a coarse mesh then curved 1.5 times, creased at its vertices: a
+// subdivided cube got two crests beside each edge and confidence that ranked them above it).
 Vec3 phong(Vec3 flat, const std::array<double, 3>& b, const std::array<Vec3, 3>& v,
            const Vec3 (&n)[3]) {
-  constexpr double kShape = 0.75;
+  constexpr double kShape = 0.5;  // SurfaceSamples.PhongPointsLieOnACoarselyMeshedSphere
   Vec3 projected;
   for (int k = 0; k < 3; ++k) projected = projected + b[k] * (flat - dot(flat - v[k], n[k]) * n[k]);
   return (1 - kShape) * flat + kShape * projected;
