@@ -533,6 +533,23 @@ TEST(SurfaceSamples, PhongPointsLieOnACoarselyMeshedSphere) {
   EXPECT_LT(phong, 0.1 * flat);
 }
 
+// The add-on test's ellipsoid: a 192 x 96 UV sphere scaled to 3, 2, 1. Its fit at the mesh's
+// own scale converges to offsets half the limit, from three times it after 5 iterations: a
+// give-up check that early halved the scale (fitted_field.hpp) and left one ridge shown.
+TEST(MeshFit, UvEllipsoidKeepsItsScaleAndItsRidges) {
+  LoadedSource src;
+  const ExtractionResult r = extract_mesh(test::uv_ellipsoid(3, 2, 1, 192, 96), &src);
+  EXPECT_NEAR(src.feature_scale, 0.710, 0.005) << "measured 0.7103; halved 0.355";
+  const test::EllipsoidRidges truth(3, 2, 1);
+  const test::EllipsoidMatch m = truth.match(r);
+  EXPECT_LE(m.ridges, 10u);
+  EXPECT_GE(m.length_on[0], 0.95);
+  EXPECT_GE(m.covered[0], 0.95) << "max ridges (z = 0 crest, y = 0 hyperbolic)";
+  EXPECT_GE(m.length_on[1], 0.95);
+  EXPECT_EQ(m.umbilics_near, 4u);
+  EXPECT_EQ(m.umbilics_spurious, 0u);
+}
+
 // Every size the field takes from the mesh (its scale, knots, noise cap) is rotation invariant:
 // a cube's bounding box is 1.7x longer along a diagonal, and with it the scale was.
 TEST(MeshFit, FeatureScaleAndNoiseDoNotTurnWithTheMesh) {

@@ -63,6 +63,33 @@ inline TriangleMesh meshed_ellipsoid(double a, double b, double c, int samples,
       -m, m, h, R, t);
 }
 
+// A UV sphere as Blender makes it (`segments` around, `rings` from pole to pole; quads split in
+// two) scaled to x^2/a^2 + y^2/b^2 + z^2/c^2 = 1: vertices on the surface, exact to floats.
+inline TriangleMesh uv_ellipsoid(double a, double b, double c, int segments, int rings) {
+  TriangleMesh mesh;
+  auto vertex = [&](double theta, double phi) {
+    mesh.xyz.insert(mesh.xyz.end(), {static_cast<float>(a * std::sin(theta) * std::cos(phi)),
+                                     static_cast<float>(b * std::sin(theta) * std::sin(phi)),
+                                     static_cast<float>(c * std::cos(theta))});
+  };
+  const double pi = std::acos(-1.0);
+  vertex(0, 0);
+  for (int r = 1; r < rings; ++r)
+    for (int s = 0; s < segments; ++s) vertex(pi * r / rings, 2 * pi * s / segments);
+  vertex(pi, 0);
+  const auto at = [&](int r, int s) { return 1 + (r - 1) * segments + s % segments; };
+  const std::int32_t last = 1 + (rings - 1) * segments;
+  for (int s = 0; s < segments; ++s)
+    mesh.faces.insert(mesh.faces.end(), {0, at(1, s), at(1, s + 1)});
+  for (int r = 1; r + 1 < rings; ++r)
+    for (int s = 0; s < segments; ++s)
+      mesh.faces.insert(mesh.faces.end(), {at(r, s), at(r + 1, s), at(r + 1, s + 1), at(r, s),
+                                           at(r + 1, s + 1), at(r, s + 1)});
+  for (int s = 0; s < segments; ++s)
+    mesh.faces.insert(mesh.faces.end(), {last, at(rings - 1, s + 1), at(rings - 1, s)});
+  return mesh;
+}
+
 // A mesh's triangles as index triples (vertices_of gives its vertices).
 inline std::vector<std::array<std::int32_t, 3>> triangles_of(const TriangleMesh& m) {
   std::vector<std::array<std::int32_t, 3>> t(m.faces.size() / 3);
