@@ -107,13 +107,17 @@ struct TorusFit {
 };
 
 // A fit that is retried finer when it strays may stop early (SplineFitOptions::give_up): the
-// offsets after give_up_check iterations must be near the converged ones, so that a fit giving
-// up would have strayed at the end too (mesh_field gives up only at twice its thresholds).
+// offsets after a check must be near the converged ones, so that a fit giving up would have
+// strayed at the end too (fitted_field.hpp's margins). With two checks (after 5 and 20
+// iterations here) the callback sees which one it is at; a fit it does not stop is unchanged.
 TEST(SplineFit, GivesUpEarlyOnlyWhenItWouldStrayAtTheEnd) {
   const auto clearly_lost = [](const SplineFitReport& r) { return r.lost_share > 2e-3; };
+  const auto lost_by_check = [](const SplineFitReport& r) {
+    return r.lost_share > (r.iterations < 20 ? 4e-3 : 2e-3);
+  };
   {
     TorusFit thin(1.0, 0.06, 0.9);  // a tube far thinner than the feature scale
-    FitGrid whole = thin.grid;
+    FitGrid whole = thin.grid, twice = thin.grid;
     const SplineFitReport end = fit_spline(whole, thin.samples, thin.options);
     thin.options.give_up = clearly_lost;
     const SplineFitReport early = fit_spline(thin.grid, thin.samples, thin.options);
@@ -124,10 +128,16 @@ TEST(SplineFit, GivesUpEarlyOnlyWhenItWouldStrayAtTheEnd) {
     // Measured: lost share 0.1 both, rms offset 0.1200 against 0.1189 at the end.
     EXPECT_NEAR(early.lost_share, end.lost_share, 0.1 * end.lost_share);
     EXPECT_NEAR(early.rms_offset, end.rms_offset, 0.1 * end.rms_offset);
+    // Two checks: it gives up at the first (lost share 0.1 against 4e-3).
+    thin.options.give_up = lost_by_check;
+    thin.options.give_up_checks = {5, 20};
+    const SplineFitReport first = fit_spline(twice, thin.samples, thin.options);
+    EXPECT_TRUE(first.gave_up);
+    EXPECT_EQ(first.iterations, 5);
   }
   {
     TorusFit thick(1.0, 0.45, 0.3);  // the tube is three features thick: nothing is lost
-    FitGrid plain = thick.grid;
+    FitGrid plain = thick.grid, twice = thick.grid;
     const SplineFitReport a = fit_spline(plain, thick.samples, thick.options);
     thick.options.give_up = clearly_lost;
     const SplineFitReport b = fit_spline(thick.grid, thick.samples, thick.options);
@@ -135,27 +145,12 @@ TEST(SplineFit, GivesUpEarlyOnlyWhenItWouldStrayAtTheEnd) {
     EXPECT_LT(a.lost_share, 1e-3);
     EXPECT_EQ(a.iterations, b.iterations);
     EXPECT_EQ(plain.values, thick.grid.values);  // the check changes nothing it does not stop
-  }
-  {
-    // Two checks, after 5 and 20 iterations: the thin tube gives up at the first (lost share
-    // 0.1 against 4e-3), the thick one runs to the end unchanged.
-    const auto lost_by_check = [](const SplineFitReport& r) {
-      return r.lost_share > (r.iterations < 20 ? 4e-3 : 2e-3);
-    };
-    TorusFit thin(1.0, 0.06, 0.9), thick(1.0, 0.45, 0.3);
-    FitGrid plain = thick.grid;
-    const SplineFitReport a = fit_spline(plain, thick.samples, thick.options);
-    for (TorusFit* t : {&thin, &thick}) {
-      t->options.give_up = lost_by_check;
-      t->options.give_up_checks = {5, 20};
-    }
-    const SplineFitReport early = fit_spline(thin.grid, thin.samples, thin.options);
-    EXPECT_TRUE(early.gave_up);
-    EXPECT_EQ(early.iterations, 5);
-    const SplineFitReport b = fit_spline(thick.grid, thick.samples, thick.options);
-    EXPECT_FALSE(b.gave_up);
-    EXPECT_EQ(a.iterations, b.iterations);
-    EXPECT_EQ(plain.values, thick.grid.values);
+    thick.options.give_up = lost_by_check;
+    thick.options.give_up_checks = {5, 20};
+    const SplineFitReport c = fit_spline(twice, thick.samples, thick.options);
+    EXPECT_FALSE(c.gave_up);
+    EXPECT_EQ(a.iterations, c.iterations);
+    EXPECT_EQ(plain.values, twice.values);
   }
 }
 
@@ -507,9 +502,9 @@ TEST(SurfaceSamples, PhongPointsLieOnACoarselyMeshedSphere) {
   std::size_t count = 0;
   for (const FitSample& s : sample_mesh(v, t, options)) {
     double sag = 0;
-    // The flat point's sag: its distance below the sphere, from the nearest triangle's plane
-    // (the samples do not say which triangle they came from; the Phong offset is along the
-    // normal, so the flat point is the sample moved back onto the chord plane).
+    // The flat point's sag: where the sample's ray from the centre meets the plane of the
+    // triangle it lies over, its distance below the sphere (the samples do not say which
+    // triangle they came from; the Phong offset is nearly radial on a sphere).
     const double r = norm(s.position);
     if (std::abs(r - 1) < 1e-12) continue;  // a vertex
     for (const auto& f : t) {

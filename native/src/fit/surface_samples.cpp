@@ -108,9 +108,9 @@ std::vector<FitSample> sample_mesh(const std::vector<Vec3>& vertices,
   // Lattice points inside a triangle are its own. Vertices are shared, so they are gathered
   // once with the weight of all their triangles' shares (a fine mesh, whose triangles are
   // smaller than the spacing, is sampled at its vertices only); so are the points on an edge
-  // that both its triangles' lattices have and agree on (not across a crease,
-  // where each side's corner normals bend its own Phong edge). The same energy with a third
-  // fewer samples on the camel: every sample costs the fit a third-order jet per iteration.
+  // that both its triangles' lattices have and agree on (not across a crease, where each
+  // side's corner normals bend its own Phong edge). The same energy with a third fewer samples
+  // on the camel: every sample costs the fit a third-order jet per iteration.
   std::vector<FitSample> samples;
   samples.reserve(static_cast<std::size_t>(total / 3) + nv);
   std::unordered_map<EdgePoint, std::size_t, EdgePointHash> on_edge;
