@@ -14,12 +14,15 @@ add_executable(ridges_tests
   test_real_data_in.cpp
   test_confidence_model.cpp
   test_fit.cpp
+  test_fit_kernel.cpp
   test_volume_noise.cpp
   test_isosurface_mesh.cpp
   test_open_mesh.cpp
   test_mesh_frame.cpp
   test_rotation_invariance.cpp)
-target_include_directories(ridges_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# native/src for the private kernels tested on their own (test_fit_kernel.cpp).
+target_include_directories(ridges_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${PROJECT_SOURCE_DIR}/native/src)
 if(RIDGES_SANITIZE)
   target_compile_definitions(ridges_tests PRIVATE RIDGES_SANITIZED=1)
 endif()

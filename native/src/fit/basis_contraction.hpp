@@ -1,9 +1,10 @@
 // The spline fit's inner kernel: a sample's field derivatives up to third order from its block
 // of (degree + 1)^3 coefficients (contract), and the transpose, which adds a weighted set of
-// derivatives back into the block (expand). They are 90 % of a mesh's load time, so they are
-// written for the vector units: every loop's innermost dimension is the 4 derivative orders of
-// one axis (one AVX2 register of doubles), the block size is a compile-time constant (one
-// instantiation per degree), and blocks are read and written in place as rows of the grid.
+// derivatives back into the block (expand). They are most of a mesh's load time, so they are
+// written for the vector units: explicit 4-lane vectors (one AVX2 register of doubles) over the
+// 4 derivative orders of one axis, or along a block row where expand adds into it; the block
+// size is a compile-time constant (one instantiation per degree), loops are unrolled, and
+// blocks are read and written in place as rows of the grid.
 #pragma once
 
 #include <cstddef>
@@ -38,12 +39,12 @@ struct BlockRows {
   }
 };
 
-// All 64 d[a][b][c] with a, b, c <= 3 (those with a + b + c > 3 are computed but not meant).
+// The 20 d[a][b][c] with a + b + c <= 3; the other entries are not written.
 void contract(const double* grid, const BlockRows& rows, const SampleBasis& s, int n,
               Derivatives& d);
 
-// grid[block] += the transpose of contract applied to g (g's entries with a + b + c > 3 must be
-// 0). Not thread-safe for overlapping blocks.
+// grid[block] += the transpose of contract applied to g (g's entries with a + b + c > 3 are
+// not read). Not thread-safe for overlapping blocks.
 void expand(const Derivatives& g, const SampleBasis& s, int n, const BlockRows& rows, double* grid);
 
 }  // namespace ridges::fit_kernel

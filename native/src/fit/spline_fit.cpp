@@ -223,7 +223,7 @@ class FitProblem {
     scatter([&](std::size_t i) {
       const SampleBasis& s = basis_[i];
       const FitSample& sample = samples_[i];
-      Derivatives d, g = {};
+      Derivatives d, g;  // only the entries of order <= 3 are written and read
       fit_kernel::contract(values, rows_, s, n_, d);
       const double w = sample.weight;
       g[0][0][0] = w * d[0][0][0];
@@ -233,6 +233,7 @@ class FitProblem {
       g[1][0][0] = dg.x;
       g[0][1][0] = dg.y;
       g[0][0][1] = dg.z;
+      g[2][0][0] = g[0][2][0] = g[0][0][2] = g[1][1][0] = g[1][0][1] = g[0][1][1] = 0;
       for (int a = 0; a <= 3; ++a)
         for (int b = 0; a + b <= 3; ++b) {
           const int cc = 3 - a - b;
