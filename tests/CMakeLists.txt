@@ -15,12 +15,13 @@ add_executable(ridges_tests
   test_confidence_model.cpp
   test_fit.cpp
   test_fit_kernel.cpp
+  test_fit_halving.cpp
   test_volume_noise.cpp
   test_isosurface_mesh.cpp
   test_open_mesh.cpp
   test_mesh_frame.cpp
   test_rotation_invariance.cpp)
-# native/src for the private kernels tested on their own (test_fit_kernel.cpp).
+# native/src for the private parts tested on their own (test_fit_kernel.cpp, test_fit_halving.cpp).
 target_include_directories(ridges_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/native/src)
 if(RIDGES_SANITIZE)

@@ -173,8 +173,10 @@ FittedField fit_halving(
   };
   FittedField fit = fit_at(scales, control.part(0, 0.5), give_up(scales));
   for (double part = 0.5; may_halve(scales) && (fit.report.gave_up || strays(fit.report));) {
-    // Half the scale each time, down to a few spacings (each fit costs about 4x the last).
-    scales.feature = std::max(0.5 * scales.feature, finest.feature);
+    // Half the scale each time, a quarter when it is far too smooth, down to a few spacings
+    // (each fit costs about 4x the last).
+    const bool far = fit.report.rms_offset > kQuarterRatio * kDetailRatio * std::max(noise, 1e-300);
+    scales.feature = std::max((far ? 0.25 : 0.5) * scales.feature, finest.feature);
     scales.voxel = knot_spacing(scales.feature, size);
     const double next = part + 0.5 * (1 - part);
     fit = fit_at(scales, control.part(part, next), give_up(scales));

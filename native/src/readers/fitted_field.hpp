@@ -36,7 +36,8 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
                           std::function<bool(const SplineFitReport&)> give_up = {});
 
 // A fit `fit_at(scales, control, give_up)` at `scales`, then, while it strays and the scale is
-// the default (no --scale, no --resolution) and above `finest`, at half the feature scale: it
+// the default (no --scale, no --resolution) and above `finest`, at half the feature scale (a
+// quarter, see kQuarterRatio): it
 // strays when it lost parts (thin legs, fingers, ears: more than kLostShare of the samples'
 // weight far from it) or detail (rms offset above kDetailRatio times `noise`). A fit that will
 // be retried gives up early (SplineFitOptions::give_up) when it strays by the margins below.
@@ -55,6 +56,14 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
 // (A check after 5 iterations, tried: the UV ellipsoid's accepted fit was 3x the limit there and
 // 0.47x at the end.)
 inline constexpr int kEarlyCheck = 20, kLateCheck = 30;
+// A fit whose rms offset is above kQuarterRatio times the detail limit is retried at a quarter
+// of its scale, not half: the fit at half the scale would stray too. Measured at give-up (the
+// offsets a retry sees), each halving divided the rms offset by 1.9-5.7 (camel 20.7, 11.0,
+// 2.2 times the limit; screwdriver 11.9, 2.1; bunny 12.5, 2.6; armadillo 7.5, 3.8, 1.1; moai
+// 3.6, 1.4; fandisk 3.6, 1.5; Max Planck 3.9, 1.5). With 8, the camel, screwdriver, bunny,
+// kitten and Suzanne with Subdivision Surface 2 skip one fit each and end at the same scale
+// with the same JSON; the others do not change.
+inline constexpr double kQuarterRatio = 8;
 inline constexpr double kEarlyDetailMargin = 2, kEarlyLostMargin = 2;
 inline constexpr double kLateDetailMargin = 1.05, kLateLostMargin = 1.5;
 FittedField fit_halving(
