@@ -74,10 +74,11 @@ file(GLOB addon_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/addon/*.py)
 add_custom_command(OUTPUT ${RIDGES_ADDON_ZIP}
   COMMAND ${CMAKE_COMMAND} -DADDON_DIR=${PROJECT_SOURCE_DIR}/addon
     -DMANIFEST=${PROJECT_SOURCE_DIR}/blender_manifest.toml -DLIBRARY=$<TARGET_FILE:ridges>
+    -DPLUGIN=$<TARGET_FILE:ridges_vdb>
     -DSTAGE=${CMAKE_BINARY_DIR}/addon-stage -DZIP=${RIDGES_ADDON_ZIP}
     -DPATCHELF=${PATCHELF_EXECUTABLE} -DSTRIP=${CMAKE_STRIP}
     -P ${PROJECT_SOURCE_DIR}/cmake/package_addon.cmake
-  DEPENDS ridges ${addon_sources} ${PROJECT_SOURCE_DIR}/blender_manifest.toml
+  DEPENDS ridges ridges_vdb ${addon_sources} ${PROJECT_SOURCE_DIR}/blender_manifest.toml
     ${PROJECT_SOURCE_DIR}/cmake/package_addon.cmake
   COMMENT "Packaging the Blender add-on ${RIDGES_ADDON_ZIP}")
 add_custom_target(addon_zip ${addon_zip_all} DEPENDS ${RIDGES_ADDON_ZIP})

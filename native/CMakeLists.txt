@@ -6,7 +6,8 @@
 #   fit       least-squares B-spline fields from oriented surface samples (meshes)
 #   surface   the isosurface: projection, Monge jet
 #   extract   the stages: surface cells, seeds, umbilics, tracing, classification
-#   readers   data in: the only code with OpenVDB, assimp, teem, nifticlib
+#   readers   data in: the only code with OpenVDB, assimp, teem, nifticlib; the part with
+#             OpenVDB (and meshing) is ridges_vdb_impl, loaded as libridges_vdb.so (plugin/)
 #   meshing   the isosurface as a triangle mesh (OpenVDB's volume-to-mesh)
 #   run       one extraction end to end: settings, placement, probe
 #   output    JSON, VTK, OBJ, PLY
@@ -66,14 +67,23 @@ foreach(lib ridges_base ridges_field ridges_fit ridges_surface ridges_extract)
   set_target_properties(${lib} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 endforeach()
 
-# No hidden visibility for the OpenVDB users: OpenVDB registers grid types through inline
-# templates whose statics must be shared with libopenvdb. The shared library still exports
-# only the C ABI.
 ridges_library(ridges_readers
   src/readers/file_type.cpp
   src/readers/load_source.cpp
   src/readers/memory_guard.cpp
   src/readers/mesh_files.cpp
+  src/readers/volume_files.cpp
+  src/readers/volume_noise.cpp)
+target_include_directories(ridges_readers SYSTEM PRIVATE ${TEEM_INCLUDE_DIR} ${NIFTI_INCLUDE_DIR}
+  ${NIFTI_INCLUDE_DIR}/nifti)
+target_link_libraries(ridges_readers PUBLIC ridges_field ridges_fit
+  PRIVATE assimp::assimp ${NIFTI_IO_LIBRARY} ${NIFTI_ZNZ_LIBRARY} ${TEEM_LIBRARY})
+
+# Everything that needs OpenVDB (src/plugin/vdb_plugin.hpp says why it is apart): object files
+# that libridges_vdb.so is made of, and that tests and benchmarks link directly. No hidden
+# visibility for them: OpenVDB registers grid types through inline templates whose statics must
+# be shared with libopenvdb (the module still exports only its table).
+add_library(ridges_vdb_impl OBJECT
   src/readers/distance_smoothing.cpp
   src/readers/fitted_field.cpp
   src/readers/mesh_field.cpp
@@ -81,26 +91,37 @@ ridges_library(ridges_readers
   src/readers/vdb_field.cpp
   src/readers/vdb_source.cpp
   src/readers/vdb_files.cpp
-  src/readers/volume_files.cpp
-  src/readers/volume_noise.cpp
-  src/readers/convert.cpp)
-target_include_directories(ridges_readers SYSTEM PRIVATE ${TEEM_INCLUDE_DIR} ${NIFTI_INCLUDE_DIR}
-  ${NIFTI_INCLUDE_DIR}/nifti)
-target_link_libraries(ridges_readers PUBLIC ridges_field ridges_fit
-  PRIVATE OpenVDB::openvdb assimp::assimp ${NIFTI_IO_LIBRARY} ${NIFTI_ZNZ_LIBRARY} ${TEEM_LIBRARY})
+  src/readers/volume_vdb.cpp
+  src/readers/convert.cpp
+  src/meshing/isosurface_mesh.cpp)
+target_include_directories(ridges_vdb_impl PUBLIC include)
+target_link_libraries(ridges_vdb_impl PUBLIC ridges_readers ridges_extract OpenVDB::openvdb
+  PRIVATE ridges_warnings)
 
-ridges_library(ridges_meshing src/meshing/isosurface_mesh.cpp)
-target_link_libraries(ridges_meshing PUBLIC ridges_extract PRIVATE OpenVDB::openvdb)
+# The same entry points for libridges.so and the CLI, loading libridges_vdb.so on first use.
+add_library(ridges_vdb_loader OBJECT src/plugin/vdb_loader.cpp)
+target_include_directories(ridges_vdb_loader PUBLIC include)
+target_link_libraries(ridges_vdb_loader PUBLIC ridges_readers ridges_extract ${CMAKE_DL_LIBS}
+  PRIVATE ridges_warnings)
+set_target_properties(ridges_vdb_loader PROPERTIES CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+
+add_library(ridges_vdb MODULE src/plugin/vdb_plugin.cpp)
+target_link_libraries(ridges_vdb PRIVATE ridges_vdb_impl ridges_warnings)
+set_target_properties(ridges_vdb PROPERTIES
+  LINK_OPTIONS "-Wl,--exclude-libs,ALL;-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/plugin/exports.map"
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/plugin/exports.map)
 
 ridges_library(ridges_run src/run/settings.cpp src/run/placement.cpp src/run/probe.cpp
   src/run/extraction_run.cpp)
-target_link_libraries(ridges_run PUBLIC ridges_readers ridges_extract ridges_meshing)
+target_link_libraries(ridges_run PUBLIC ridges_readers ridges_extract)
 
 ridges_library(ridges_output src/output/result_json.cpp src/output/result_files.cpp)
 target_link_libraries(ridges_output PUBLIC ridges_run nlohmann_json::nlohmann_json)
 
 add_library(ridges SHARED capi/ridges_c.cpp capi/job.cpp)
-target_link_libraries(ridges PRIVATE ridges_output ridges_run ridges_warnings)
+target_link_libraries(ridges PRIVATE ridges_output ridges_run ridges_vdb_loader ridges_warnings)
+add_dependencies(ridges ridges_vdb)  # loaded at run time from beside it
 target_compile_definitions(ridges PRIVATE RIDGES_VERSION_STRING="${PROJECT_VERSION}")
 set_target_properties(ridges PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   LINK_OPTIONS "-Wl,--exclude-libs,ALL;-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/exports.map"
@@ -108,6 +129,7 @@ set_target_properties(ridges PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_
 
 add_executable(ridges_cli cli/main.cpp cli/source_options.cpp cli/probe_command.cpp
   cli/extract_command.cpp cli/convert_command.cpp)
-target_link_libraries(ridges_cli PRIVATE ridges_output ridges_run ridges CLI11::CLI11 ridges_warnings)
+target_link_libraries(ridges_cli PRIVATE ridges_output ridges_run ridges_vdb_loader ridges CLI11::CLI11
+  ridges_warnings)
 set_target_properties(ridges_cli PROPERTIES OUTPUT_NAME ridges
   BUILD_RPATH "$<TARGET_FILE_DIR:ridges>")

@@ -27,7 +27,7 @@ target_include_directories(ridges_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 if(RIDGES_SANITIZE)
   target_compile_definitions(ridges_tests PRIVATE RIDGES_SANITIZED=1)
 endif()
-target_link_libraries(ridges_tests PRIVATE ridges_output ridges_run OpenVDB::openvdb GTest::gtest_main ridges_warnings)
+target_link_libraries(ridges_tests PRIVATE ridges_output ridges_run ridges_vdb_impl OpenVDB::openvdb GTest::gtest_main ridges_warnings)
 gtest_discover_tests(ridges_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
 
 add_subdirectory(fuzz)  # the fuzz targets as replay tools of their regression inputs

@@ -463,6 +463,48 @@ class HostileInputTest(unittest.TestCase):
         self.assertNotIn("inf GB", r.stderr)
 
 
+class OpenVdbModuleTest(unittest.TestCase):
+    """OpenVDB's code is in libridges_vdb.so, loaded only for the sources that need it (it costs
+    every process about 45 ms to load): src/plugin/vdb_plugin.hpp."""
+
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.mesh = os.path.join(self.tmp.name, "octahedron.off")
+        with open(self.mesh, "wb") as f:
+            f.write(octahedron("off"))
+        self.out = os.path.join(self.tmp.name, "r.json")
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def extract(self, source, **env):
+        return subprocess.run([CLI, "extract", *source, "-o", self.out], capture_output=True,
+                              text=True, timeout=120, env=dict(os.environ, **env))
+
+    def test_openvdb_is_loaded_only_for_sources_that_need_it(self):
+        # LD_DEBUG=files: the loader says on stderr which objects it maps.
+        r = self.extract(SPHERE, LD_DEBUG="files")
+        self.assertEqual(r.returncode, 0, r.stderr[-2000:])
+        self.assertNotIn("libopenvdb", r.stderr)
+        self.assertNotIn("libridges_vdb", r.stderr)
+        r = self.extract([self.mesh], LD_DEBUG="files")
+        self.assertEqual(r.returncode, 0, r.stderr[-2000:])
+        self.assertIn("libridges_vdb.so", r.stderr)
+        self.assertIn("libopenvdb", r.stderr)
+
+    def test_a_missing_module_is_a_clear_error_and_the_rest_still_works(self):
+        missing = os.path.join(self.tmp.name, "nowhere", "libridges_vdb.so")
+        r = self.extract([self.mesh], RIDGES_VDB_PLUGIN=missing)
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("the OpenVDB readers (libridges_vdb.so) could not be loaded", r.stderr)
+        self.assertIn(missing + ": no such file", r.stderr)
+        self.assertFalse(os.path.exists(self.out))
+        r = self.extract(SPHERE, RIDGES_VDB_PLUGIN=missing)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(self.out) as f:
+            self.assertEqual(json.load(f)["source"]["kind"], "polynomial")
+
+
 class LibraryTest(unittest.TestCase):
     def test_only_the_c_abi_is_exported(self):
         r = subprocess.run(["nm", "-D", "--defined-only", LIBRARY], capture_output=True, text=True)

@@ -28,5 +28,5 @@ foreach(entry ${ridges_fuzz_targets})
   endif()
   target_compile_definitions(fuzz_${name} PRIVATE RIDGES_FUZZ_READER="${reader}"
     RIDGES_FUZZ_EXTENSION="${extension}")
-  target_link_libraries(fuzz_${name} PRIVATE ridges_readers ridges_warnings)
+  target_link_libraries(fuzz_${name} PRIVATE ridges_readers ridges_vdb_impl ridges_warnings)
 endforeach()

@@ -1,6 +1,7 @@
 """The add-on zip is self-contained: every shared library in it finds its dependencies inside the
 unpacked folder or in the base system (glibc, libstdc++, libgcc_s), and libridges.so loads from
-the unpacked copy without any library of the build machine beyond those.
+the unpacked copy, and with a mesh libridges_vdb.so, without any library of the build machine
+beyond those.
 
 usage: python3 test_package.py ZIP      (run by CTest)
 This machine has the build's libraries in /usr/lib, so "it loads" proves nothing by itself: the
@@ -34,6 +35,21 @@ before = mapped()
 lib = ctypes.CDLL(sys.argv[1])
 lib.ridges_abi_version.restype = ctypes.c_int
 print("abi", lib.ridges_abi_version())
+# A mesh (an octahedron) loads the OpenVDB readers, libridges_vdb.so, and what they need.
+xyz = (ctypes.c_float * 18)(1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1)
+tri = (ctypes.c_int * 24)(0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5)
+job = ctypes.c_void_p()
+lib.ridges_job_start_mesh.argtypes = [ctypes.c_void_p, ctypes.c_size_t, ctypes.c_void_p,
+                                      ctypes.c_size_t, ctypes.c_void_p, ctypes.c_void_p,
+                                      ctypes.POINTER(ctypes.c_void_p)]
+lib.ridges_job_wait.argtypes = [ctypes.c_void_p]
+lib.ridges_job_error.argtypes = [ctypes.c_void_p]
+lib.ridges_job_error.restype = ctypes.c_char_p
+lib.ridges_job_free.argtypes = [ctypes.c_void_p]
+if lib.ridges_job_start_mesh(xyz, 6, tri, 8, None, None, ctypes.byref(job)) != 0:
+    sys.exit("the mesh job did not start")
+print("mesh job", lib.ridges_job_wait(job), lib.ridges_job_error(job).decode())
+lib.ridges_job_free(job)
 for path in sorted(mapped() - before):
     print("new", path)
 for path in sorted(before):
@@ -88,6 +104,7 @@ class PackageTest(unittest.TestCase):
 
     def test_the_library_is_there(self):
         self.assertIn(os.path.join(self.root, "libridges.so"), self.objects)
+        self.assertIn(os.path.join(self.root, "libridges_vdb.so"), self.objects)
 
     def test_every_dependency_resolves_inside_or_to_the_base_system(self):
         for obj in self.objects:

@@ -1,7 +1,6 @@
 #include "ridges/readers/volume_files.hpp"
 
 #include <nifti/nifti1_io.h>
-#include <openvdb/openvdb.h>
 #include <teem/nrrd.h>
 
 #include <algorithm>
@@ -15,7 +14,6 @@
 
 #include "memory_guard.hpp"
 #include "ridges/error.hpp"
-#include "vdb_files.hpp"
 
 namespace ridges {
 
@@ -316,35 +314,6 @@ VolumeData read_raw(const std::string& path, const RawSpec& spec) {
       break;
   }
   return finite_values(std::move(v), path);
-}
-
-void write_volume_vdb(const VolumeData& volume, const std::string& path,
-                      const std::string& grid_name, bool level_set) {
-  initialize_openvdb();
-  const DenseGrid& g = volume.grid;
-  const double background =
-      level_set ? 3.0 * std::min({g.spacing.x, g.spacing.y, g.spacing.z}) : 0.0;
-  auto grid = openvdb::FloatGrid::create(static_cast<float>(background));
-  grid->setName(grid_name);
-  grid->setGridClass(level_set ? openvdb::GRID_LEVEL_SET : openvdb::GRID_FOG_VOLUME);
-  // world = R (origin + S ijk): row-vector matrix for OpenVDB.
-  openvdb::Mat4d m = openvdb::Mat4d::identity();
-  const RigidMotion& w = volume.world_from_grid;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) m(c, r) = w.R[r][c] * g.spacing[c];
-    m(3, r) = w.apply(g.origin)[r];
-  }
-  grid->setTransform(openvdb::math::Transform::createLinearTransform(m));
-  auto acc = grid->getAccessor();
-  for (int k = 0; k < g.size[2]; ++k)
-    for (int j = 0; j < g.size[1]; ++j)
-      for (int i = 0; i < g.size[0]; ++i) {
-        const double value =
-            g.values[i + g.size[0] * (j + static_cast<std::size_t>(g.size[1]) * k)];
-        // Every voxel is stored: the field must not change where the data equals the background.
-        acc.setValue(openvdb::Coord(i, j, k), static_cast<float>(value));
-      }
-  write_vdb_grid(grid, path);
 }
 
 }  // namespace ridges
