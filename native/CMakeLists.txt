@@ -6,9 +6,11 @@
 #   fit       least-squares B-spline fields from oriented surface samples (meshes)
 #   surface   the isosurface: projection, Monge jet
 #   extract   the stages: surface cells, seeds, umbilics, tracing, classification
-#   readers   data in: the only code with OpenVDB, assimp, teem, nifticlib; the part with
-#             OpenVDB (and meshing) is ridges_vdb_impl, loaded as libridges_vdb.so (plugin/)
+#   readers   data in: the only code with OpenVDB, assimp, teem, nifticlib
 #   meshing   the isosurface as a triangle mesh (OpenVDB's volume-to-mesh)
+#   plugin    the readers' and meshing's OpenVDB files are not a static library but the
+#             objects ridges_vdb_impl, built into the module libridges_vdb.so, which
+#             libridges.so and the CLI load on first use (vdb_loader); tests link them directly
 #   run       one extraction end to end: settings, placement, probe
 #   output    JSON, VTK, OBJ, PLY
 function(ridges_library name)
@@ -79,6 +81,21 @@ target_include_directories(ridges_readers SYSTEM PRIVATE ${TEEM_INCLUDE_DIR} ${N
 target_link_libraries(ridges_readers PUBLIC ridges_field ridges_fit
   PRIVATE assimp::assimp ${NIFTI_IO_LIBRARY} ${NIFTI_ZNZ_LIBRARY} ${TEEM_LIBRARY})
 
+# The build's fingerprint (cmake/build_id.cmake): a hash of every source here, so that the
+# loader accepts only the module built from the same code.
+file(GLOB_RECURSE ridges_native_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+list(SORT ridges_native_sources)
+string(REPLACE ";" "\n" ridges_native_list "${ridges_native_sources}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/native_sources.txt "${ridges_native_list}\n")
+set(ridges_build_id ${CMAKE_CURRENT_BINARY_DIR}/generated/ridges_build_id.hpp)
+add_custom_command(OUTPUT ${ridges_build_id}
+  COMMAND ${CMAKE_COMMAND} -DLIST=${CMAKE_CURRENT_BINARY_DIR}/native_sources.txt
+    -DOUT=${ridges_build_id} -P ${PROJECT_SOURCE_DIR}/cmake/build_id.cmake
+  DEPENDS ${ridges_native_sources} ${PROJECT_SOURCE_DIR}/cmake/build_id.cmake
+  COMMENT "Hashing the sources for the OpenVDB module's build check")
+add_custom_target(ridges_build_id DEPENDS ${ridges_build_id})
+
 # Everything that needs OpenVDB (src/plugin/vdb_plugin.hpp says why it is apart): object files
 # that libridges_vdb.so is made of, and that tests and benchmarks link directly. No hidden
 # visibility for them: OpenVDB registers grid types through inline templates whose statics must
@@ -93,20 +110,25 @@ add_library(ridges_vdb_impl OBJECT
   src/readers/vdb_files.cpp
   src/readers/volume_vdb.cpp
   src/readers/convert.cpp
-  src/meshing/isosurface_mesh.cpp)
-target_include_directories(ridges_vdb_impl PUBLIC include)
+  src/meshing/isosurface_mesh.cpp
+  src/plugin/vdb_linked.cpp)
+target_include_directories(ridges_vdb_impl PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_dependencies(ridges_vdb_impl ridges_build_id)
 target_link_libraries(ridges_vdb_impl PUBLIC ridges_readers ridges_extract OpenVDB::openvdb
   PRIVATE ridges_warnings)
 
 # The same entry points for libridges.so and the CLI, loading libridges_vdb.so on first use.
 add_library(ridges_vdb_loader OBJECT src/plugin/vdb_loader.cpp)
-target_include_directories(ridges_vdb_loader PUBLIC include)
+target_include_directories(ridges_vdb_loader PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_dependencies(ridges_vdb_loader ridges_build_id)
 target_link_libraries(ridges_vdb_loader PUBLIC ridges_readers ridges_extract ${CMAKE_DL_LIBS}
   PRIVATE ridges_warnings)
 set_target_properties(ridges_vdb_loader PROPERTIES CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 
 add_library(ridges_vdb MODULE src/plugin/vdb_plugin.cpp)
+target_include_directories(ridges_vdb PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_dependencies(ridges_vdb ridges_build_id)
 target_link_libraries(ridges_vdb PRIVATE ridges_vdb_impl ridges_warnings)
 set_target_properties(ridges_vdb PROPERTIES
   LINK_OPTIONS "-Wl,--exclude-libs,ALL;-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/plugin/exports.map"

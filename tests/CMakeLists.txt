@@ -30,6 +30,17 @@ endif()
 target_link_libraries(ridges_tests PRIVATE ridges_output ridges_run ridges_vdb_impl OpenVDB::openvdb GTest::gtest_main ridges_warnings)
 gtest_discover_tests(ridges_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
 
+# The fit kernel's test again, on the baseline build of the kernel alone (without the AVX2
+# clone that this machine's CPU would pick).
+add_executable(ridges_fit_kernel_baseline test_fit_kernel.cpp
+  ${PROJECT_SOURCE_DIR}/native/src/fit/basis_contraction.cpp)
+target_include_directories(ridges_fit_kernel_baseline PRIVATE ${PROJECT_SOURCE_DIR}/native/include
+  ${PROJECT_SOURCE_DIR}/native/src)
+target_compile_definitions(ridges_fit_kernel_baseline PRIVATE RIDGES_NO_CPU_CLONES)
+target_link_libraries(ridges_fit_kernel_baseline PRIVATE GTest::gtest_main ridges_warnings)
+add_test(NAME fit_kernel_baseline COMMAND ridges_fit_kernel_baseline)
+set_tests_properties(fit_kernel_baseline PROPERTIES LABELS unit)
+
 add_subdirectory(fuzz)  # the fuzz targets as replay tools of their regression inputs
 
 add_executable(ridges_c_abi_test test_c_abi.c)

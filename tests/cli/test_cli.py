@@ -4,6 +4,7 @@ import math
 import os
 import re
 import subprocess
+import sys
 import tempfile
 import time
 import unittest
@@ -497,12 +498,52 @@ class OpenVdbModuleTest(unittest.TestCase):
         r = self.extract([self.mesh], RIDGES_VDB_PLUGIN=missing)
         self.assertEqual(r.returncode, 1, r.stderr)
         self.assertIn("the OpenVDB readers (libridges_vdb.so) could not be loaded", r.stderr)
-        self.assertIn(missing + ": no such file", r.stderr)
+        self.assertIn(missing + ": cannot open shared object file", r.stderr)
+        self.assertFalse(os.path.exists(self.out))
+        # A polynomial's surface mesh needs the module too: refused before the extraction.
+        r = self.extract([*SPHERE, "--surface-mesh", os.path.join(self.tmp.name, "s.ply")],
+                         RIDGES_VDB_PLUGIN=missing)
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("--surface-mesh", r.stderr)
+        self.assertNotIn("ridges (", r.stderr)  # no extraction ran
         self.assertFalse(os.path.exists(self.out))
         r = self.extract(SPHERE, RIDGES_VDB_PLUGIN=missing)
         self.assertEqual(r.returncode, 0, r.stderr)
         with open(self.out) as f:
             self.assertEqual(json.load(f)["source"]["kind"], "polynomial")
+
+    def test_the_module_is_found_through_path_and_links_from_any_folder(self):
+        # From PATH the executable's name is only "ridges", and a link sits elsewhere: the module
+        # is looked for beside the real executable whatever the working directory.
+        link_dir = os.path.join(self.tmp.name, "links")
+        os.mkdir(link_dir)
+        os.symlink(os.path.abspath(CLI), os.path.join(link_dir, "ridges"))
+        env = dict(os.environ, PATH=link_dir + os.pathsep + os.environ.get("PATH", ""))
+        r = subprocess.run(["ridges", "extract", self.mesh, "-o", self.out], capture_output=True,
+                           text=True, timeout=120, env=env, cwd="/")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        # The library by a relative path, then another working directory: the same.
+        script = (
+            "import ctypes, os, sys\n"
+            "lib = ctypes.CDLL(sys.argv[1]); os.chdir('/')\n"
+            "xyz = (ctypes.c_float * 18)(1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1)\n"
+            "tri = (ctypes.c_int * 24)(0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1,"
+            " 5, 0, 3, 5)\n"
+            "job = ctypes.c_void_p()\n"
+            "lib.ridges_job_start_mesh.argtypes = [ctypes.c_void_p, ctypes.c_size_t,"
+            " ctypes.c_void_p, ctypes.c_size_t, ctypes.c_void_p, ctypes.c_void_p,"
+            " ctypes.POINTER(ctypes.c_void_p)]\n"
+            "for f in ('ridges_job_wait', 'ridges_job_error', 'ridges_job_free'):\n"
+            "    getattr(lib, f).argtypes = [ctypes.c_void_p]\n"
+            "lib.ridges_job_error.restype = ctypes.c_char_p\n"
+            "assert lib.ridges_job_start_mesh(xyz, 6, tri, 8, None, None, ctypes.byref(job)) == 0\n"
+            "state = lib.ridges_job_wait(job)\n"
+            "print(state, lib.ridges_job_error(job).decode())\n")
+        library = os.path.relpath(os.path.abspath(LIBRARY))
+        r = subprocess.run([sys.executable, "-c", script, library], capture_output=True, text=True,
+                           timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("could not be loaded", r.stdout)
 
 
 class LibraryTest(unittest.TestCase):
@@ -512,6 +553,13 @@ class LibraryTest(unittest.TestCase):
         names = [line.split()[-1] for line in r.stdout.splitlines() if line.strip()]
         self.assertTrue(names)
         self.assertEqual([n for n in names if not n.startswith("ridges_")], [])
+
+    def test_the_openvdb_module_exports_only_its_table(self):
+        module = os.path.join(os.path.dirname(LIBRARY), "libridges_vdb.so")
+        r = subprocess.run(["nm", "-D", "--defined-only", module], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        names = [line.split()[-1] for line in r.stdout.splitlines() if line.strip()]
+        self.assertEqual(names, ["ridges_vdb_plugin_table"])
 
     def test_loads_with_ctypes(self):
         import ctypes

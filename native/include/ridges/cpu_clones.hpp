@@ -5,7 +5,10 @@
 // twice as fast. Elsewhere (clang, MSVC, non-x86, non-ELF) it is empty.
 #pragma once
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
+// RIDGES_NO_CPU_CLONES builds the baseline alone (tests/CMakeLists.txt: the fit kernel's
+// baseline is tested on machines whose CPUs would always pick the AVX2 clone).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__) && \
+    !defined(RIDGES_NO_CPU_CLONES)
 #define RIDGES_CPU_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
 #else
 #define RIDGES_CPU_CLONES

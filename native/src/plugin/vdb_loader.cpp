@@ -1,11 +1,14 @@
 // The OpenVDB entry points of the public headers for the library and the CLI: each loads
 // libridges_vdb.so on first use (vdb_plugin.hpp says why) and calls it. The module is looked for
-// beside the object this code is in (libridges.so in the add-on's folder), then in ../lib (the
-// CLI in build/bin), unless RIDGES_VDB_PLUGIN names it. It is never unloaded: the fields and
-// results it makes keep code of its in their virtual tables and deleters.
+// beside the object this code is in (libridges.so in the add-on's folder; the CLI's executable,
+// then its ../lib), with symbolic links resolved, unless RIDGES_VDB_PLUGIN names it. It is never
+// unloaded once accepted: the fields and results it makes keep its code in their virtual tables
+// and deleters.
 #include <dlfcn.h>
+#include <link.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <new>
 #include <string>
@@ -21,39 +24,58 @@ using vdb_plugin::Failure;
 using vdb_plugin::Outcome;
 using vdb_plugin::Table;
 
+// The folders to look in, absolute: for a shared library its own (dladdr's name is the one it
+// was loaded by, which may be relative to the working directory then, hence a static computed
+// at load time), for the executable (dladdr gives argv[0] for it) /proc/self/exe's, then ../lib.
+std::vector<std::filesystem::path> home_folders() {
+  Dl_info info{};
+  link_map* map = nullptr;
+  std::error_code error;
+  if (dladdr1(reinterpret_cast<const void*>(&home_folders), &info, reinterpret_cast<void**>(&map),
+              RTLD_DL_LINKMAP) &&
+      map && map->l_name && *map->l_name) {
+    const std::filesystem::path self = std::filesystem::canonical(map->l_name, error);
+    if (!error) return {self.parent_path()};
+  }
+  const std::filesystem::path exe = std::filesystem::canonical("/proc/self/exe", error);
+  if (error) return {};
+  return {exe.parent_path(), exe.parent_path().parent_path() / "lib"};
+}
+const std::vector<std::filesystem::path> kHomeFolders = home_folders();
+
 std::vector<std::string> candidates() {
   if (const char* path = std::getenv("RIDGES_VDB_PLUGIN"); path && *path) return {path};
-  Dl_info info{};
-  if (!dladdr(reinterpret_cast<const void*>(&candidates), &info) || !info.dli_fname)
-    return {vdb_plugin::kModuleName};
-  const std::filesystem::path here = std::filesystem::path(info.dli_fname).parent_path();
-  return {(here / vdb_plugin::kModuleName).string(),
-          (here / ".." / "lib" / vdb_plugin::kModuleName).string()};
+  std::vector<std::string> out;
+  for (const auto& folder : kHomeFolders)
+    out.push_back((folder / vdb_plugin::kModuleName).string());
+  if (out.empty()) out.push_back(vdb_plugin::kModuleName);  // the loader's own search
+  return out;
 }
 
 const Table* load_table() {
   std::string errors;
   for (const std::string& path : candidates()) {
-    if (!std::filesystem::exists(path)) {
-      errors += "\n  " + path + ": no such file";
-      continue;
-    }
     void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!module) {
-      errors += "\n  " + std::string(dlerror());
+      const char* why = dlerror();
+      errors += "\n  " + (why ? std::string(why) : path + ": cannot be loaded");
       continue;
     }
     using Getter = const Table* (*)();
     const auto get = reinterpret_cast<Getter>(dlsym(module, vdb_plugin::kTableSymbol));
     const Table* table = get ? get() : nullptr;
-    if (!table || table->abi != vdb_plugin::kAbi) {
-      errors += "\n  " + path + ": not a module of this build of Ridges";
+    if (!table || table->abi != vdb_plugin::kAbi ||
+        std::strcmp(table->build, vdb_plugin::kBuild) != 0) {
+      errors += "\n  " + path + ": not the module of this build of Ridges";
+      dlclose(module);
       continue;
     }
     return table;
   }
   throw Error("the OpenVDB readers (" + std::string(vdb_plugin::kModuleName) +
-              ") could not be loaded; meshes, point clouds and VDB files need them:" + errors);
+              ") could not be loaded; meshes, point clouds, VDB files, `convert` and the "
+              "surface mesh (--surface-mesh, the add-on's Isosurface) need them:" +
+              errors);
 }
 
 const Table& table() {
@@ -76,6 +98,10 @@ void rethrow(const Failure& f) {
 }
 
 }  // namespace
+
+void require_vdb_module() {
+  table();
+}
 
 std::vector<VdbGridInfo> list_vdb_grids(const std::string& path) {
   std::vector<VdbGridInfo> out;

@@ -28,6 +28,7 @@ Failure guarded(const Call& call) {
 
 const Table kTable = {
     kAbi,
+    kBuild,
     [](const std::string& path, std::vector<VdbGridInfo>& out) {
       return guarded([&] { out = list_vdb_grids(path); });
     },

@@ -4,9 +4,12 @@
 // the CLI load it only when a source needs it (meshes, point clouds, VDB files, `convert`,
 // --surface-mesh), so a polynomial, a .rbs model or an NRRD volume starts without it.
 //
-// Both sides are built together from the same sources (kAbi guards against a stale module),
-// so the table passes C++ types. Nothing is thrown across it: the module catches, the loader
-// throws again (ridges::Error, ridges::Cancelled or std::bad_alloc).
+// Both sides are built together from the same sources, so the table passes C++ types by their
+// layout. A module of another build is refused: kBuild is a hash of every source of native/
+// (cmake/build_id.cmake), the same on both sides only when they were built from the same code
+// (a reinstalled Blender add-on keeps the old libridges.so mapped while the new module is
+// there). Nothing is thrown across it: the module catches, the loader throws again
+// (ridges::Error, ridges::Cancelled or std::bad_alloc).
 #pragma once
 
 #include <string>
@@ -16,13 +19,16 @@
 #include "ridges/readers/convert.hpp"
 #include "ridges/readers/load_source.hpp"
 #include "ridges/readers/mesh_source.hpp"
+#include "ridges/readers/vdb_module.hpp"
 #include "ridges/readers/vdb_source.hpp"
 #include "ridges/readers/volume_files.hpp"
 #include "ridges/run_control.hpp"
+#include "ridges_build_id.hpp"  // generated: RIDGES_BUILD_ID
 
 namespace ridges::vdb_plugin {
 
-inline constexpr int kAbi = 1;  // raise on any change to Table or to the types it passes
+inline constexpr int kAbi = 2;  // raise on any change to Table itself
+inline constexpr const char* kBuild = RIDGES_BUILD_ID;
 inline constexpr const char* kModuleName = "libridges_vdb.so";
 inline constexpr const char* kTableSymbol = "ridges_vdb_plugin_table";
 
@@ -35,6 +41,7 @@ struct Failure {
 // One per entry point of the public headers, with the result as the last argument.
 struct Table {
   int abi = kAbi;
+  const char* build = kBuild;
   Failure (*list_vdb_grids)(const std::string& path, std::vector<VdbGridInfo>& out);
   Failure (*load_vdb)(const std::string& path, const SourceSpec& spec, LoadedSource& out);
   Failure (*mesh_to_surface)(const TriangleMesh& mesh, const SourceSpec& spec,

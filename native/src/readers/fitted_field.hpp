@@ -37,10 +37,10 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
 
 // A fit `fit_at(scales, control, give_up)` at `scales`, then, while it strays and the scale is
 // the default (no --scale, no --resolution) and above `finest`, at half the feature scale (a
-// quarter, see kQuarterRatio): it
-// strays when it lost parts (thin legs, fingers, ears: more than kLostShare of the samples'
-// weight far from it) or detail (rms offset above kDetailRatio times `noise`). A fit that will
-// be retried gives up early (SplineFitOptions::give_up) when it strays by the margins below.
+// quarter, see kQuarterRatio): it strays when it lost parts (thin legs, fingers, ears: more
+// than kLostShare of the samples' weight far from it) or detail (rms offset above kDetailRatio
+// times `noise`). A fit that will be retried gives up early (SplineFitOptions::give_up) when it
+// strays by the margins below.
 // `scales` ends as the last fit's; `size` is the model's (mesh_grids.hpp).
 //
 // The margins, measured against the converged fits on the shared meshes, the kitten cloud,

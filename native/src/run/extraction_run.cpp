@@ -1,4 +1,5 @@
 #include "ridges/run/extraction_run.hpp"
+#include "ridges/readers/vdb_module.hpp"
 
 #include <tbb/global_control.h>
 
@@ -58,6 +59,7 @@ ExtractionOptions options_for_source(ExtractionOptions base, const LoadedSource&
 
 RunResult run_extraction(const RunRequest& request, const RunControl& control) {
   validate_run_request(request);
+  if (request.surface_mesh) require_vdb_module();  // it meshes at the end: fail before the work
   // Loading and meshing take a share of the progress bar; extraction takes the rest.
   // Meshes and point clouds are fitted while loading, which is most of their time (camel: 9 s of
   // 11): they get most of the bar, files that are read as they are a tenth.
