@@ -526,9 +526,8 @@ class OpenVdbModuleTest(unittest.TestCase):
         script = (
             "import ctypes, os, sys\n"
             "lib = ctypes.CDLL(sys.argv[1]); os.chdir('/')\n"
-            "xyz = (ctypes.c_float * 18)(1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1)\n"
-            "tri = (ctypes.c_int * 24)(0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1,"
-            " 5, 0, 3, 5)\n"
+            "xyz = (ctypes.c_float * 18)(*%r)\n"
+            "tri = (ctypes.c_int * 24)(*%r)\n"
             "job = ctypes.c_void_p()\n"
             "lib.ridges_job_start_mesh.argtypes = [ctypes.c_void_p, ctypes.c_size_t,"
             " ctypes.c_void_p, ctypes.c_size_t, ctypes.c_void_p, ctypes.c_void_p,"
@@ -538,7 +537,8 @@ class OpenVdbModuleTest(unittest.TestCase):
             "lib.ridges_job_error.restype = ctypes.c_char_p\n"
             "assert lib.ridges_job_start_mesh(xyz, 6, tri, 8, None, None, ctypes.byref(job)) == 0\n"
             "state = lib.ridges_job_wait(job)\n"
-            "print(state, lib.ridges_job_error(job).decode())\n")
+            "print(state, lib.ridges_job_error(job).decode())\n") % (
+                [c for p in OCTAHEDRON_V for c in p], [i for t in OCTAHEDRON_F for i in t])
         library = os.path.relpath(os.path.abspath(LIBRARY))
         r = subprocess.run([sys.executable, "-c", script, library], capture_output=True, text=True,
                            timeout=120)

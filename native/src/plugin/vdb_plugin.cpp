@@ -4,8 +4,6 @@
 
 #include <new>
 
-#include "../readers/memory_guard.hpp"
-
 namespace ridges::vdb_plugin {
 
 namespace {
@@ -33,19 +31,13 @@ const Table kTable = {
       return guarded([&] { out = list_vdb_grids(path); });
     },
     [](const std::string& path, const SourceSpec& spec, LoadedSource& out) {
-      return guarded([&] {
-        const MemoryBudget budget(spec.max_memory);  // this module's own (thread-local) one
-        out = load_vdb(path, spec);
-      });
+      return guarded([&] { out = load_vdb(path, spec); });
     },
     [](const TriangleMesh& mesh, const SourceSpec& spec, const RunControl& control,
        LoadedSource& out) { return guarded([&] { out = mesh_to_surface(mesh, spec, control); }); },
     [](const std::vector<Vec3>& points, const SourceSpec& spec, const RunControl& control,
        LoadedSource& out) {
-      return guarded([&] {
-        const MemoryBudget budget(spec.max_memory);
-        out = points_to_surface(points, spec, control);
-      });
+      return guarded([&] { out = points_to_surface(points, spec, control); });
     },
     [](const SourceSpec& input, const std::string& output, const RunControl& control,
        std::vector<std::string>& out) {

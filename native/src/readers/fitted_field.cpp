@@ -156,10 +156,10 @@ FittedField fit_halving(
     const RunControl& control,
     const std::function<FittedField(const MeshScales&, const RunControl&,
                                     std::function<bool(const SplineFitReport&)>)>& fit_at) {
-  const auto strays = [noise](const SplineFitReport& r, double lost_margin = 1,
-                              double detail_margin = 1) {
-    return r.lost_share > lost_margin * kLostShare ||
-           r.rms_offset > detail_margin * kDetailRatio * std::max(noise, 1e-300);
+  const double detail_limit = kDetailRatio * std::max(noise, 1e-300);
+  const auto strays = [detail_limit](const SplineFitReport& r, double lost_margin = 1,
+                                     double detail_margin = 1) {
+    return r.lost_share > lost_margin * kLostShare || r.rms_offset > detail_margin * detail_limit;
   };
   const auto may_halve = [&](const MeshScales& s) {
     return spec.scale <= 0 && spec.resolution <= 0 && finest.feature < s.feature;
@@ -175,7 +175,7 @@ FittedField fit_halving(
   for (double part = 0.5; may_halve(scales) && (fit.report.gave_up || strays(fit.report));) {
     // Half the scale each time, a quarter when it is far too smooth, down to a few spacings
     // (each fit costs about 4x the last).
-    const bool far = fit.report.rms_offset > kQuarterRatio * kDetailRatio * std::max(noise, 1e-300);
+    const bool far = fit.report.rms_offset > kQuarterRatio * detail_limit;
     scales.feature = std::max((far ? 0.25 : 0.5) * scales.feature, finest.feature);
     scales.voxel = knot_spacing(scales.feature, size);
     const double next = part + 0.5 * (1 - part);

@@ -170,6 +170,7 @@ openvdb::FloatGrid::Ptr solid_level_set(const std::vector<Vec3>& pts, double vox
 
 LoadedSource points_to_surface(const std::vector<Vec3>& pts, const SourceSpec& spec,
                                const RunControl& control) {
+  const MemoryBudget budget(spec.max_memory);  // as mesh_to_surface: callers may not set it
   // The fitted field, at the scale the cloud's spacing and noise give as for a mesh, halved
   // while the fit loses parts (the kitten's ears) or detail. A resolution or smoothing asks for
   // the distance field of spheres (as it did by default before session 11).

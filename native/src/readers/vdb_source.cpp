@@ -105,6 +105,7 @@ void weigh_vdb_noise(const GridT& grid, LoadedSource& out, int degree) {
 }  // namespace
 
 LoadedSource load_vdb(const std::string& path, const SourceSpec& spec) {
+  const MemoryBudget budget(spec.max_memory);  // as mesh_to_surface: callers may not set it
   const std::vector<VdbGridInfo> grids = list_vdb_grids(path);
   auto describe = [&] {
     std::string s;
