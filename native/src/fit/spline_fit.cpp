@@ -48,8 +48,6 @@ class FitProblem {
     w_unit_ = o.unit_gradient * o.feature_scale * o.feature_scale;
     w_third_ = o.smoothness * std::pow(o.feature_scale / (2 * std::numbers::pi), 6);
     anchor_ = o.anchor * h * h;
-    for (std::size_t i = 0; i < grid.values.size(); ++i)
-      if (grid.free[i]) free_.push_back(i);
     // Whole-grid images of the iterate and of N x: samples read and add their blocks as rows of
     // n_ neighbours (a lookup of each coefficient's slot took a third of the fit's time).
     rows_.y_stride = static_cast<std::size_t>(grid.size[0]);
@@ -104,6 +102,22 @@ class FitProblem {
     column_start_.assign(columns + 1, 0);
     for (std::size_t k = 0; k < order.size(); ++k) ++column_start_[column_of(basis_[k].first) + 1];
     for (int c = 0; c < columns; ++c) column_start_[c + 1] += column_start_[c];
+    // The unknowns are the free coefficients in some sample's block. The others' rows hold the
+    // anchor alone and their right-hand side is 0, so they would stay at their start values
+    // anyway (most of a distance field's band: 214,233 free coefficients of the camel's last
+    // fit, of which only the touched ones are solved for, with the same result to the bit).
+    std::vector<std::uint8_t> touched(grid.values.size(), 0);
+    scatter([&](std::size_t i) {
+      std::uint8_t* block = touched.data() + rows_.offset(basis_[i].first);
+      for (int k = 0; k < n_; ++k)
+        for (int j = 0; j < n_; ++j)
+          std::fill_n(block + j * rows_.y_stride + k * rows_.z_stride, n_, std::uint8_t{1});
+    });
+    for (std::size_t i = 0; i < grid.values.size(); ++i)
+      if (touched[i]) {
+        touched_.push_back(i);
+        if (grid.free[i]) free_.push_back(i);
+      }
   }
 
   std::size_t unknowns() const { return free_.size(); }
@@ -219,7 +233,7 @@ class FitProblem {
 
   // out_ = sum over samples of A_s^T W_s (A_s c - targets), c the whole-grid `values`.
   void accumulate(const double* values, bool targets) const {
-    std::fill(out_.begin(), out_.end(), 0.0);
+    for (const std::size_t i : touched_) out_[i] = 0;  // nothing else is written
     scatter([&](std::size_t i) {
       const SampleBasis& s = basis_[i];
       const FitSample& sample = samples_[i];
@@ -250,7 +264,8 @@ class FitProblem {
   double w_unit_ = 0, w_third_ = 0, anchor_ = 0;
   BlockRows rows_;
   mutable std::vector<double> in_, out_;  // whole-grid images (see apply)
-  std::vector<std::size_t> free_;
+  std::vector<std::size_t> free_;     // the unknowns: free coefficients in some sample's block
+  std::vector<std::size_t> touched_;  // every coefficient in some sample's block
   std::vector<KnotVector> knots_;
   std::unique_ptr<SampleBasis[]> basis_;  // in samples_' order
   int columns_y_ = 1;
@@ -394,13 +409,16 @@ SplineFitReport solve_level(FitGrid& grid, const std::vector<FitSample>& samples
     if (residual <= options.tolerance * rhs_norm) break;
     problem.apply(p, q);
     const double alpha = rz / dot_product(p, q);
+    // One pass (each sum still in index order, as separate loops would add them).
+    double rr = 0, rz_next = 0;
     for (std::size_t i = 0; i < n; ++i) {
       x[i] += alpha * p[i];
       r[i] -= alpha * q[i];
+      rr += r[i] * r[i];
+      z[i] = r[i] / diagonal[i];
+      rz_next += r[i] * z[i];
     }
-    residual = std::sqrt(dot_product(r, r));
-    for (std::size_t i = 0; i < n; ++i) z[i] = r[i] / diagonal[i];
-    const double rz_next = dot_product(r, z);
+    residual = std::sqrt(rr);
     const double beta = rz_next / rz;
     rz = rz_next;
     for (std::size_t i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
