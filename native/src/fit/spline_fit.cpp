@@ -264,8 +264,8 @@ class FitProblem {
   double w_unit_ = 0, w_third_ = 0, anchor_ = 0;
   BlockRows rows_;
   mutable std::vector<double> in_, out_;  // whole-grid images (see apply)
-  std::vector<std::size_t> free_;     // the unknowns: free coefficients in some sample's block
-  std::vector<std::size_t> touched_;  // every coefficient in some sample's block
+  std::vector<std::size_t> free_;         // the unknowns: free coefficients in some sample's block
+  std::vector<std::size_t> touched_;      // every coefficient in some sample's block
   std::vector<KnotVector> knots_;
   std::unique_ptr<SampleBasis[]> basis_;  // in samples_' order
   int columns_y_ = 1;
