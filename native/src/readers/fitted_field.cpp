@@ -139,7 +139,7 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
   SplineFitOptions options;
   options.feature_scale = feature_scale;
   options.give_up = std::move(give_up);
-  options.give_up_checks = {kEarlyCheck, kLateCheck};
+  options.give_up_checks = {kFirstCheck, kEarlyCheck, kLateCheck};
   FittedField out;
   out.samples = samples.size();
   out.report = fit_spline(grid, samples, options, control);
@@ -166,7 +166,8 @@ FittedField fit_halving(
   };
   const auto give_up = [&](const MeshScales& s) -> std::function<bool(const SplineFitReport&)> {
     if (!may_halve(s)) return {};
-    return [strays](const SplineFitReport& r) {
+    return [strays, detail_limit](const SplineFitReport& r) {
+      if (r.iterations < kEarlyCheck) return r.rms_offset > kFirstDetailMargin * detail_limit;
       return r.iterations < kLateCheck ? strays(r, kEarlyLostMargin, kEarlyDetailMargin)
                                        : strays(r, kLateLostMargin, kLateDetailMargin);
     };

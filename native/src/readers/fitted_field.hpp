@@ -55,14 +55,24 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
 //   (bunny). Lost shares of continuing fits were at most 0.64 times their limit.
 // (A check after 5 iterations, tried: the UV ellipsoid's accepted fit was 3x the limit there and
 // 0.47x at the end.)
-inline constexpr int kEarlyCheck = 20, kLateCheck = 30;
+// After kFirstCheck (10) iterations (session 18, the same inputs and the Blender cube with
+// Subdivision Surface 2): the fits that were accepted were at most 1.52 times the detail limit
+// (the UV ellipsoid; others 0.42-1.19), every fit above 2.3 went on to stray, and lost shares
+// were no guide yet (4.1 times the limit for the fandisk's accepted fit, 0 at its end). So a
+// fit gives up there on detail alone, at kFirstDetailMargin. The quarter rule below then sees
+// offsets after 10 iterations for those fits, higher than after 20: the fandisk and Max Planck
+// quarter their scale at once where they halved it twice, and every input above ends at the
+// same scale with the same JSON, with 10-20 iterations fewer per fit given up.
+inline constexpr int kFirstCheck = 10, kEarlyCheck = 20, kLateCheck = 30;
+inline constexpr double kFirstDetailMargin = 3;
 // A fit whose rms offset is above kQuarterRatio times the detail limit is retried at a quarter
 // of its scale, not half: the fit at half the scale would stray too. Measured at give-up (the
-// offsets a retry sees), each halving divided the rms offset by 1.9-5.7 (camel 20.7, 11.0,
-// 2.2 times the limit; screwdriver 11.9, 2.1; bunny 12.5, 2.6; armadillo 7.5, 3.8, 1.1; moai
-// 3.6, 1.4; fandisk 3.6, 1.5; Max Planck 3.9, 1.5). With 8, the camel, screwdriver, bunny,
-// kitten and Suzanne with Subdivision Surface 2 skip one fit each and end at the same scale
-// with the same JSON; the others do not change.
+// offsets a retry sees; with the checks at 20 and 30, session 17; with the one at 10 the
+// largest division was 5.6, the fandisk's), each halving divided the rms offset by 1.9-5.7
+// (camel 20.7, 11.0, 2.2 times the limit; screwdriver 11.9, 2.1; bunny 12.5, 2.6;
+// armadillo 7.5, 3.8, 1.1; moai 3.6, 1.4; fandisk 3.6, 1.5; Max Planck 3.9, 1.5). With 8, the
+// camel, screwdriver, bunny, kitten and Suzanne with Subdivision Surface 2 skip one fit each and
+// end at the same scale with the same JSON; the others do not change.
 inline constexpr double kQuarterRatio = 8;
 inline constexpr double kEarlyDetailMargin = 2, kEarlyLostMargin = 2;
 inline constexpr double kLateDetailMargin = 1.05, kLateLostMargin = 1.5;
