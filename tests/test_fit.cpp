@@ -106,6 +106,30 @@ struct TorusFit {
   }
 };
 
+// The solver's unknowns are the free coefficients inside some sample's block
+// (spline_fit.cpp): coefficients farther out keep their start values, and whether they are free
+// changes nothing, to the bit.
+TEST(SplineFit, CoefficientsOutsideEverySamplesBlockKeepTheirStartValues) {
+  TorusFit band(1.0, 0.45, 0.3);
+  FitGrid all = band.grid;
+  std::fill(all.free.begin(), all.free.end(), std::uint8_t{1});
+  const FitGrid start = band.grid;
+  const SplineFitReport a = fit_spline(band.grid, band.samples, band.options);
+  const SplineFitReport b = fit_spline(all, band.samples, band.options);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(band.grid.values, all.values);
+  std::size_t kept = 0, moved = 0;
+  for (std::size_t i = 0; i < start.values.size(); ++i) {
+    if (!start.free[i]) {
+      EXPECT_EQ(all.values[i], start.values[i]) << i;  // far from the torus
+    }
+    kept += all.values[i] == start.values[i];
+    moved += all.values[i] != start.values[i];
+  }
+  EXPECT_GT(moved, 1000u);
+  EXPECT_GT(kept, moved);  // most of the box is in no sample's block
+}
+
 // A fit that is retried finer when it strays may stop early (SplineFitOptions::give_up): the
 // offsets after a check must be near the converged ones, so that a fit giving up would have
 // strayed at the end too (fitted_field.hpp's margins). With two checks (after 5 and 20

@@ -43,5 +43,43 @@ TEST(FitHalving, QuartersTheScaleOnlyWhenHalfOfItWouldStrayToo) {
   EXPECT_EQ(scales_tried(16, 3, 0.5), (std::vector<double>{16, 4, 3}));
 }
 
+// The give-up test fit_halving hands a fit it may retry finer (fitted_field.hpp's margins):
+// after kFirstCheck iterations on detail alone, after kEarlyCheck on either at twice the
+// limits, after kLateCheck on either just above them; none for a scale the user chose.
+TEST(FitHalving, GivesUpAfterTenIterationsOnDetailAlone) {
+  const double size = 100, noise = 1e-3, detail = kDetailRatio * noise;
+  std::function<bool(const SplineFitReport&)> give_up;
+  const auto fit_at = [&](const MeshScales&, const RunControl&,
+                          std::function<bool(const SplineFitReport&)> g) {
+    give_up = std::move(g);
+    return FittedField{};  // does not stray: one fit
+  };
+  MeshScales scales{16, knot_spacing(16, size)};
+  const MeshScales floor{1, knot_spacing(1, size)};
+  fit_halving(scales, floor, SourceSpec{}, size, noise, RunControl{}, fit_at);
+  ASSERT_TRUE(give_up);
+  const auto report = [](int iterations, double rms, double lost) {
+    SplineFitReport r;
+    r.iterations = iterations;
+    r.rms_offset = rms;
+    r.lost_share = lost;
+    return r;
+  };
+  EXPECT_TRUE(give_up(report(kFirstCheck, 3.1 * detail, 0)));
+  EXPECT_FALSE(give_up(report(kFirstCheck, 2.9 * detail, 0)));
+  EXPECT_FALSE(give_up(report(kFirstCheck, 0, 100 * kLostShare))) << "lost shares: no guide yet";
+  EXPECT_TRUE(give_up(report(kEarlyCheck, 2.1 * detail, 0)));
+  EXPECT_FALSE(give_up(report(kEarlyCheck, 1.9 * detail, 1.9 * kLostShare)));
+  EXPECT_TRUE(give_up(report(kEarlyCheck, 0, 2.1 * kLostShare)));
+  EXPECT_TRUE(give_up(report(kLateCheck, 1.06 * detail, 0)));
+  EXPECT_FALSE(give_up(report(kLateCheck, 1.04 * detail, 1.4 * kLostShare)));
+  EXPECT_TRUE(give_up(report(kLateCheck, 0, 1.6 * kLostShare)));
+
+  SourceSpec chosen;
+  chosen.scale = 16;  // --scale: never retried, so never given up
+  fit_halving(scales, floor, chosen, size, noise, RunControl{}, fit_at);
+  EXPECT_FALSE(give_up);
+}
+
 }  // namespace
 }  // namespace ridges

@@ -104,8 +104,8 @@ class FitProblem {
     for (int c = 0; c < columns; ++c) column_start_[c + 1] += column_start_[c];
     // The unknowns are the free coefficients in some sample's block. The others' rows hold the
     // anchor alone and their right-hand side is 0, so they would stay at their start values
-    // anyway (most of a distance field's band: 214,233 free coefficients of the camel's last
-    // fit, of which only the touched ones are solved for, with the same result to the bit).
+    // anyway: the camel's last fit solves for 108,067 of its band's 214,233 free coefficients,
+    // with the same result to the bit (SplineFit.CoefficientsOutsideEverySamplesBlock...).
     std::vector<std::uint8_t> touched(grid.values.size(), 0);
     scatter([&](std::size_t i) {
       std::uint8_t* block = touched.data() + rows_.offset(basis_[i].first);
