@@ -107,27 +107,53 @@ struct TorusFit {
 };
 
 // The solver's unknowns are the free coefficients inside some sample's block
-// (spline_fit.cpp): coefficients farther out keep their start values, and whether they are free
-// changes nothing, to the bit.
+// (spline_fit.cpp): those move, coefficients farther out keep their start
+// values, and whether those are free changes nothing, to the bit. The blocks are found here
+// from the field's own knot vectors.
 TEST(SplineFit, CoefficientsOutsideEverySamplesBlockKeepTheirStartValues) {
   TorusFit band(1.0, 0.45, 0.3);
+  const FitGrid start = band.grid;
+  // Per coefficient: in some sample's block, and the largest value of its basis function at a
+  // sample (near 0 at a block's far corners, and there possibly just below 0 by rounding).
+  std::vector<std::uint8_t> in_block(start.values.size(), 0);
+  std::vector<double> weight(start.values.size(), 0.0);
+  const BSplineField field = field_of(start);
+  const int n = start.degree + 1;
+  for (const FitSample& s : band.samples) {
+    Index3 first;
+    double b[3][8];
+    for (int a = 0; a < 3; ++a) {
+      const KnotVector& kv = field.knots(a);
+      const int cell = kv.find_cell(s.position[a]);
+      first[a] = kv.cell_span(cell) - start.degree;
+      kv.basis_derivatives(cell, s.position[a], 0, b[a]);
+    }
+    for (int k = 0; k < n; ++k)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          const std::size_t at =
+              static_cast<std::size_t>(first[0] + i) +
+              static_cast<std::size_t>(start.size[0]) *
+                  (first[1] + j + static_cast<std::size_t>(start.size[1]) * (first[2] + k));
+          in_block[at] = 1;
+          weight[at] = std::max(weight[at], b[0][i] * b[1][j] * b[2][k]);
+        }
+  }
   FitGrid all = band.grid;
   std::fill(all.free.begin(), all.free.end(), std::uint8_t{1});
-  const FitGrid start = band.grid;
   const SplineFitReport a = fit_spline(band.grid, band.samples, band.options);
   const SplineFitReport b = fit_spline(all, band.samples, band.options);
   EXPECT_EQ(a.iterations, b.iterations);
   EXPECT_EQ(band.grid.values, all.values);
-  std::size_t kept = 0, moved = 0;
+  std::size_t blocks = 0;
   for (std::size_t i = 0; i < start.values.size(); ++i) {
-    if (!start.free[i]) {
-      EXPECT_EQ(all.values[i], start.values[i]) << i;  // far from the torus
-    }
-    kept += all.values[i] == start.values[i];
-    moved += all.values[i] != start.values[i];
+    blocks += in_block[i];
+    if (!in_block[i])
+      ASSERT_EQ(all.values[i], start.values[i]) << i;  // in no block: kept
+    else if (weight[i] > 1e-6)  // solved for (at the blocks' far corners the change can be
+      ASSERT_NE(all.values[i], start.values[i]) << i;  // below the value's rounding)
   }
-  EXPECT_GT(moved, 1000u);
-  EXPECT_GT(kept, moved);  // most of the box is in no sample's block
+  EXPECT_LT(blocks, start.values.size() / 2);  // most of the box is in no sample's block
 }
 
 // A fit that is retried finer when it strays may stop early (SplineFitOptions::give_up): the

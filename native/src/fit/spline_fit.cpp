@@ -393,7 +393,11 @@ SplineFitReport solve_level(FitGrid& grid, const std::vector<FitSample>& samples
   const FitProblem problem(grid, samples, options, control);
   SplineFitReport report;
   const std::size_t n = problem.unknowns();
-  if (n == 0 || samples.empty()) return report;
+  if (samples.empty()) return report;
+  if (n == 0) {  // nothing to solve for: the offsets of the field as it is
+    problem.offsets(grid.values, options.lost_fraction * options.feature_scale, report);
+    return report;
+  }
 
   // Preconditioned conjugate gradients on the change of the free coefficients, from zero.
   std::vector<double> x(n, 0.0), r, z(n), p, q;

@@ -45,7 +45,7 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
 //
 // The margins, measured against the converged fits on the shared meshes, the kitten cloud,
 // Blender's primitives and a 192 x 96 UV sphere scaled to the ellipsoid 3, 2, 1
-// (SplineFitOptions::give_up_checks: after kEarlyCheck and kLateCheck iterations):
+// (SplineFitOptions::give_up_checks: after kFirstCheck, kEarlyCheck and kLateCheck iterations):
 // - After 20, rms offsets were still up to a third above the converged ones (the camel's last
 //   fit, pulling in its legs; the UV ellipsoid, from a distance field on knots three times its
 //   edges). Only a clear stray stops there (twice either limit).
@@ -55,8 +55,8 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
 //   (bunny). Lost shares of continuing fits were at most 0.64 times their limit.
 // (A check after 5 iterations, tried: the UV ellipsoid's accepted fit was 3x the limit there and
 // 0.47x at the end.)
-// After kFirstCheck (10) iterations (session 18, the same inputs and the Blender cube with
-// Subdivision Surface 2): the fits that were accepted were at most 1.52 times the detail limit
+// After kFirstCheck (10) iterations (session 18, the same inputs and Blender's cube and Suzanne
+// with Subdivision Surface 2): the fits that were accepted were at most 1.52 times the detail limit
 // (the UV ellipsoid; others 0.42-1.19), every fit above 2.3 went on to stray, and lost shares
 // were no guide yet (4.1 times the limit for the fandisk's accepted fit, 0 at its end). So a
 // fit gives up there on detail alone, at kFirstDetailMargin. The quarter rule below then sees
