@@ -148,10 +148,12 @@ TEST(SplineFit, CoefficientsOutsideEverySamplesBlockKeepTheirStartValues) {
   std::size_t blocks = 0;
   for (std::size_t i = 0; i < start.values.size(); ++i) {
     blocks += in_block[i];
-    if (!in_block[i])
+    if (!in_block[i]) {
       ASSERT_EQ(all.values[i], start.values[i]) << i;  // in no block: kept
-    else if (weight[i] > 1e-6)  // solved for (at the blocks' far corners the change can be
-      ASSERT_NE(all.values[i], start.values[i]) << i;  // below the value's rounding)
+    } else if (weight[i] > 1e-6) {
+      // Solved for (at the blocks' far corners the change can be below the value's rounding).
+      ASSERT_NE(all.values[i], start.values[i]) << i;
+    }
   }
   EXPECT_LT(blocks, start.values.size() / 2);  // most of the box is in no sample's block
 }
@@ -262,7 +264,9 @@ ExtractionResult extract_mesh(const TriangleMesh& mesh, LoadedSource* out = null
 
 // Issue 11's acceptance for the meshed ellipsoid at the defaults. The min ridges' cover is met
 // at 100 samples; at 50 the weak one (x = 0) is hidden by default and checked with everything
-// kept.
+// kept. At 100 samples the min ridges' share on the closed form (100 %) holds where the fit
+// stops (80 iterations): converged it is 89 %, and any change to the fit's iterate (float
+// products, smoothness 1.25-1.75) moves it between 89 and 100 % (README, Speed, eleventh step).
 void expect_issue_11_acceptance(const test::EllipsoidMatch& m, int samples) {
   EXPECT_LE(m.ridges, 10u);
   EXPECT_GE(m.length_on[0], 0.95) << "max ridges";
