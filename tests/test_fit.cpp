@@ -264,9 +264,10 @@ ExtractionResult extract_mesh(const TriangleMesh& mesh, LoadedSource* out = null
 
 // Issue 11's acceptance for the meshed ellipsoid at the defaults. The min ridges' cover is met
 // at 100 samples; at 50 the weak one (x = 0) is hidden by default and checked with everything
-// kept. At 100 samples the min ridges' share on the closed form (100 %) holds where the fit
-// stops (80 iterations): converged it is 89 %, and any change to the fit's iterate (float
-// products, smoothness 1.25-1.75) moves it between 89 and 100 % (README, Speed, eleventh step).
+// kept. At 100 samples (20 edges per feature) the fit has five knots per feature
+// (knot_spacing): at three, the min ridges' share on the closed form held only where the fit
+// stopped (100 % at 80 iterations, 89 % converged, anything between with any change to the
+// iterate); at five it is 96-100 % at 60, 80, 100, 150 and 400 iterations.
 void expect_issue_11_acceptance(const test::EllipsoidMatch& m, int samples) {
   EXPECT_LE(m.ridges, 10u);
   EXPECT_GE(m.length_on[0], 0.95) << "max ridges";
@@ -295,9 +296,9 @@ TEST(MeshFit, MeshedEllipsoidGivesItsRidgesAndUmbilics) {
                  std::to_string(src.feature_scale));
     expect_issue_11_acceptance(m, samples);
     // The min ridge x = 0 is weak (k2 barely changes across it). At 100 samples (20 edges per
-    // feature) the fit averages the vertices' noise and it stands out (confidence 0.81; 0.42
-    // before the model took the averaging into account, confidence.hpp); at 50 it is hidden
-    // (0.17). Everything kept, it is there, less exactly.
+    // feature) the fit averages the vertices' noise and it stands out (confidence 0.73 at five
+    // knots per feature, 0.81 at three; 0.42 before the model took the averaging into account,
+    // confidence.hpp); at 50 it is hidden (0.17). Everything kept, it is there, less exactly.
     const test::EllipsoidMatch a = truth.match(all, 0.005 * d, 0.01 * d);
     EXPECT_GE(a.covered[1], 0.95) << "min ridges, all kept";
     EXPECT_GE(a.length_on[1], 0.8) << "min ridges, all kept";

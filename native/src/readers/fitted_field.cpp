@@ -178,7 +178,7 @@ FittedField fit_halving(
     // (each fit costs about 4x the last).
     const bool far = fit.report.rms_offset > kQuarterRatio * detail_limit;
     scales.feature = std::max((far ? 0.25 : 0.5) * scales.feature, finest.feature);
-    scales.voxel = knot_spacing(scales.feature, size);
+    scales.voxel = knot_spacing(scales.feature, size, scales.spacing);
     const double next = part + 0.5 * (1 - part);
     fit = fit_at(scales, control.part(part, next), give_up(scales));
     part = next;

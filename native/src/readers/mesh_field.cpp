@@ -142,10 +142,12 @@ double clamped_feature(double feature, double size) {
 
 }  // namespace
 
-double knot_spacing(double feature, double size) {
+double knot_spacing(double feature, double size, double spacing) {
   // Three knots per feature (finer ones cost time and make the fit converge slowly, coarser
-  // ones cannot follow what the penalty leaves), within the resolutions a mesh needs.
-  return std::clamp(feature / 3, size / 320, size / 16);
+  // ones cannot follow what the penalty leaves), five where that keeps them 3 spacings apart
+  // (mesh_grids.hpp), within the resolutions a mesh needs.
+  const double per_feature = spacing > 0 && feature >= kFineKnotSpacings * spacing ? 5 : 3;
+  return std::clamp(feature / per_feature, size / 320, size / 16);
 }
 
 double noise_feature_scale(double noise, double kappa) {
@@ -171,8 +173,14 @@ MeshScales sampled_scales(const SourceSpec& spec, double size, double longest, d
 }
 
 MeshScales mesh_scales(const SourceSpec& spec, double size, double longest, const MeshMeasures& m) {
-  return sampled_scales(spec, size, longest, m.median_edge, mesh_noise(m, size),
-                        m.typical_curvature());
+  MeshScales s = sampled_scales(spec, size, longest, m.median_edge, mesh_noise(m, size),
+                                m.typical_curvature());
+  // Meshes only: five knots per feature where the edges allow (knot_spacing). A cloud's fit
+  // there was worse (the 50-sample ellipsoid's cloud: its max ridges 0.87 on the closed form
+  // instead of 0.99; 14 ridges instead of 9 at --scale 1.5).
+  s.spacing = m.median_edge;
+  if (spec.resolution <= 0) s.voxel = knot_spacing(s.feature, size, s.spacing);
+  return s;
 }
 
 MeshScales finest_scales(double size, double spacing) {

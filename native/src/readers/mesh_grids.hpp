@@ -39,10 +39,18 @@ inline constexpr int kDistanceFieldResolution = 128;
 // curvature kappa: where that noise, smoothed at L, puts less than kNoiseShare of kappa^2 into
 // phi (confidence.hpp's model, inverted). 0 without noise or curvature.
 double noise_feature_scale(double noise, double kappa);
-// The fit's knot spacing for a feature scale: three knots per feature, within bounds.
-double knot_spacing(double feature, double size);
+// The fit's knot spacing for a feature scale: three knots per feature, within bounds; five
+// where the feature spans at least kFineKnotSpacings sample spacings (`spacing`; 0: unknown),
+// so that the knots stay at least 3 spacings apart and the samples the mesh's vertices.
+// There the knot grid, not the samples, limits the fit: on the 100-sample meshed ellipsoid
+// (20 edges per feature) its weak min ridge x = 0 was 85 % on the closed form when the fit had
+// converged at three knots per feature (100 % only where the solver happened to stop), and is
+// 100 % both at the stop and converged at 4.8-5 (nested iteration, spline_fit.cpp, converges it).
+inline constexpr double kFineKnotSpacings = 15;
+double knot_spacing(double feature, double size, double spacing = 0);
 struct MeshScales {
   double feature = 0, voxel = 0;
+  double spacing = 0;  // a mesh's median edge, for knot_spacing (0 for clouds: three knots)
 };
 // For samples `spacing` apart (a mesh's median edge, a cloud's point spacing) with `noise` on a
 // surface of typical curvature `kappa`.
