@@ -43,6 +43,17 @@ TEST(FitHalving, QuartersTheScaleOnlyWhenHalfOfItWouldStrayToo) {
   EXPECT_EQ(scales_tried(16, 3, 0.5), (std::vector<double>{16, 4, 3}));
 }
 
+// Three knots per feature, five where the feature spans at least kFineKnotSpacings sample
+// spacings (the knots then stay 3 spacings apart); within the size's bounds.
+TEST(FitHalving, KnotsAreFinerOnlyWhereTheEdgesAreMuchFiner) {
+  const double size = 100;
+  EXPECT_DOUBLE_EQ(knot_spacing(3, size), 1);
+  EXPECT_DOUBLE_EQ(knot_spacing(3, size, 0.25), 1);             // 12 spacings per feature
+  EXPECT_DOUBLE_EQ(knot_spacing(3, size, 0.2), 0.6);            // 15
+  EXPECT_DOUBLE_EQ(knot_spacing(3, size, 0.1), 0.6);            // 30
+  EXPECT_DOUBLE_EQ(knot_spacing(0.3, size, 0.01), size / 320);  // the finest the size allows
+}
+
 // The give-up test fit_halving hands a fit it may retry finer (fitted_field.hpp's margins):
 // after kFirstCheck iterations on detail alone, after kEarlyCheck on either at twice the
 // limits, after kLateCheck on either just above them; none for a scale the user chose.
