@@ -54,6 +54,42 @@ TEST(FitHalving, KnotsAreFinerOnlyWhereTheEdgesAreMuchFiner) {
   EXPECT_DOUBLE_EQ(knot_spacing(0.3, size, 0.01), size / 320);  // the finest the size allows
 }
 
+// Where five knots per feature apply, the fits that decide the scale have three and the accepted
+// scale is fitted again with five, with nothing to give up on; a scale the user chose (no
+// retry) is fitted once, with five.
+TEST(FitHalving, DecidesAtThreeKnotsAndRefitsTheAcceptedScaleAtFive) {
+  const double size = 100, noise = 1e-3, spacing = 0.1;
+  std::vector<MeshScales> tried;
+  std::vector<bool> could_give_up;
+  const auto fit_at = [&](const MeshScales& s, const RunControl&,
+                          std::function<bool(const SplineFitReport&)> g) {
+    tried.push_back(s);
+    could_give_up.push_back(static_cast<bool>(g));
+    FittedField f;
+    f.report.rms_offset = (s.feature > 4 ? 4 : 0.5) * kDetailRatio * noise;  // strays above 4
+    return f;
+  };
+  MeshScales scales{8, knot_spacing(8, size), spacing};
+  const MeshScales floor{0.3, knot_spacing(0.3, size), spacing};
+  fit_halving(scales, floor, SourceSpec{}, size, noise, RunControl{}, fit_at);
+  ASSERT_EQ(tried.size(), 3u);
+  EXPECT_DOUBLE_EQ(tried[0].voxel, 8.0 / 3);  // strays: half the scale
+  EXPECT_DOUBLE_EQ(tried[1].voxel, 4.0 / 3);  // accepted at three knots ...
+  EXPECT_DOUBLE_EQ(tried[2].feature, 4);
+  EXPECT_DOUBLE_EQ(tried[2].voxel, 4.0 / 5);  // ... and done again at five (40 spacings)
+  EXPECT_EQ(could_give_up, (std::vector<bool>{true, true, false}));
+  EXPECT_DOUBLE_EQ(scales.voxel, 4.0 / 5);
+
+  tried.clear();
+  could_give_up.clear();
+  SourceSpec chosen;
+  chosen.scale = 2;
+  MeshScales user{2, knot_spacing(2, size), spacing};
+  fit_halving(user, floor, chosen, size, noise, RunControl{}, fit_at);
+  ASSERT_EQ(tried.size(), 1u);
+  EXPECT_DOUBLE_EQ(tried[0].voxel, 2.0 / 5);
+}
+
 // The give-up test fit_halving hands a fit it may retry finer (fitted_field.hpp's margins):
 // after kFirstCheck iterations on detail alone, after kEarlyCheck on either at twice the
 // limits, after kLateCheck on either just above them; none for a scale the user chose.

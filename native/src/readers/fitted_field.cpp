@@ -172,16 +172,30 @@ FittedField fit_halving(
                                        : strays(r, kLateLostMargin, kLateDetailMargin);
     };
   };
+  // The fits that decide the scale have three knots per feature; the accepted one is done again
+  // with five where its scale allows (knot_spacing, kFineKnotSpacings). Five knots cost a fit
+  // given up a nested coarse level: deciding with them made the same choices on every input
+  // measured, at 9-27 % more time (camel, fandisk, moai, bunny: their first fits span 15 edges).
+  const auto final_voxel = [&](const MeshScales& s) {
+    return spec.resolution > 0 ? s.voxel : knot_spacing(s.feature, size, s.spacing);
+  };
+  if (!may_halve(scales)) scales.voxel = final_voxel(scales);  // the only fit: final knots now
   FittedField fit = fit_at(scales, control.part(0, 0.5), give_up(scales));
-  for (double part = 0.5; may_halve(scales) && (fit.report.gave_up || strays(fit.report));) {
+  double part = 0.5;
+  while (may_halve(scales) && (fit.report.gave_up || strays(fit.report))) {
     // Half the scale each time, a quarter when it is far too smooth, down to a few spacings
     // (each fit costs about 4x the last).
     const bool far = fit.report.rms_offset > kQuarterRatio * detail_limit;
     scales.feature = std::max((far ? 0.25 : 0.5) * scales.feature, finest.feature);
-    scales.voxel = knot_spacing(scales.feature, size, scales.spacing);
+    scales.voxel = knot_spacing(scales.feature, size);
+    if (!may_halve(scales)) scales.voxel = final_voxel(scales);
     const double next = part + 0.5 * (1 - part);
     fit = fit_at(scales, control.part(part, next), give_up(scales));
     part = next;
+  }
+  if (const double voxel = final_voxel(scales); voxel < scales.voxel) {
+    scales.voxel = voxel;
+    fit = fit_at(scales, control.part(part, 1), {});
   }
   return fit;
 }

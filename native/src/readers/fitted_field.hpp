@@ -41,7 +41,9 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
 // than kLostShare of the samples' weight far from it) or detail (rms offset above kDetailRatio
 // times `noise`). A fit that will be retried gives up early (SplineFitOptions::give_up) when it
 // strays by the margins below.
-// `scales` ends as the last fit's; `size` is the model's (mesh_grids.hpp).
+// The fits that decide the scale have three knots per feature; the accepted one is fitted again
+// with five where knot_spacing gives five (scales.spacing). `scales` ends as the last fit's;
+// `size` is the model's (mesh_grids.hpp).
 //
 // The margins, measured against the converged fits on the shared meshes, the kitten cloud,
 // Blender's primitives and a 192 x 96 UV sphere scaled to the ellipsoid 3, 2, 1

@@ -175,11 +175,11 @@ MeshScales sampled_scales(const SourceSpec& spec, double size, double longest, d
 MeshScales mesh_scales(const SourceSpec& spec, double size, double longest, const MeshMeasures& m) {
   MeshScales s = sampled_scales(spec, size, longest, m.median_edge, mesh_noise(m, size),
                                 m.typical_curvature());
-  // Meshes only: five knots per feature where the edges allow (knot_spacing). A cloud's fit
-  // there was worse (the 50-sample ellipsoid's cloud: its max ridges 0.87 on the closed form
-  // instead of 0.99; 14 ridges instead of 9 at --scale 1.5).
+  // Meshes only: five knots per feature for the accepted fit where the edges allow
+  // (knot_spacing, fit_halving). A cloud's fit there was worse (the 50-sample ellipsoid's
+  // cloud: its max ridges 0.87 on the closed form instead of 0.99; 14 ridges instead of 9 at
+  // --scale 1.5).
   s.spacing = m.median_edge;
-  if (spec.resolution <= 0) s.voxel = knot_spacing(s.feature, size, s.spacing);
   return s;
 }
 
