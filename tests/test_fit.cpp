@@ -262,20 +262,19 @@ ExtractionResult extract_mesh(const TriangleMesh& mesh, LoadedSource* out = null
   return r;
 }
 
-// Issue 11's acceptance for the meshed ellipsoid at the defaults. The min ridges' cover is met
-// at 100 samples; at 50 the weak one (x = 0) is hidden by default and checked with everything
-// kept. At 100 samples (20 edges per feature) the fit has five knots per feature
+// Issue 11's acceptance for the meshed ellipsoid at the defaults, at 100 and 50 samples. At 50
+// the noise asks for a feature scale of a third of the size (kLargestMeasuredFeature): at a
+// quarter the weak min ridge x = 0 was hidden (confidence 0.17) and looped at a pole. At 100
+// samples (20 edges per feature) the fit has five knots per feature
 // (knot_spacing): at three, the min ridges' share on the closed form held only where the fit
 // stopped (100 % at 80 iterations, 89 % converged, anything between with any change to the
 // iterate); at five it is 96-100 % at 60, 80, 100, 150 and 400 iterations.
-void expect_issue_11_acceptance(const test::EllipsoidMatch& m, int samples) {
+void expect_issue_11_acceptance(const test::EllipsoidMatch& m) {
   EXPECT_LE(m.ridges, 10u);
   EXPECT_GE(m.length_on[0], 0.95) << "max ridges";
   EXPECT_GE(m.covered[0], 0.95) << "max ridges";
   EXPECT_GE(m.length_on[1], 0.95) << "min ridges";
-  if (samples >= 100) {
-    EXPECT_GE(m.covered[1], 0.95) << "min ridges";
-  }
+  EXPECT_GE(m.covered[1], 0.95) << "min ridges";
   EXPECT_EQ(m.umbilics_near, 4u);
   EXPECT_EQ(m.umbilics_spurious, 0u);
 }
@@ -294,14 +293,15 @@ TEST(MeshFit, MeshedEllipsoidGivesItsRidgesAndUmbilics) {
     const test::EllipsoidMatch m = truth.match(shown, 0.005 * d, 0.01 * d);
     SCOPED_TRACE(std::to_string(samples) + " samples, feature scale " +
                  std::to_string(src.feature_scale));
-    expect_issue_11_acceptance(m, samples);
+    expect_issue_11_acceptance(m);
     // The min ridge x = 0 is weak (k2 barely changes across it). At 100 samples (20 edges per
     // feature) the fit averages the vertices' noise and it stands out (confidence 0.73 at five
     // knots per feature, 0.81 at three; 0.42 before the model took the averaging into account,
-    // confidence.hpp); at 50 it is hidden (0.17). Everything kept, it is there, less exactly.
+    // confidence.hpp); at 50 the scale of its noise smooths enough of it (0.89). Everything
+    // kept, nothing else is there.
     const test::EllipsoidMatch a = truth.match(all, 0.005 * d, 0.01 * d);
     EXPECT_GE(a.covered[1], 0.95) << "min ridges, all kept";
-    EXPECT_GE(a.length_on[1], 0.8) << "min ridges, all kept";
+    EXPECT_GE(a.length_on[1], 0.9) << "min ridges, all kept";
   }
 }
 
@@ -344,7 +344,7 @@ TEST(MeshFit, RotatedMeshedEllipsoidGivesTheRidgesOfTheUnrotatedOne) {
       truth.move_back(r, R, t);
       SCOPED_TRACE(std::to_string(samples) + " samples, rotation " + std::to_string(trial));
       const test::EllipsoidMatch m = truth.match(r, 0.005 * d, 0.01 * d);
-      expect_issue_11_acceptance(m, samples);
+      expect_issue_11_acceptance(m);
       // Measured 100 %: the same ridges as the unrotated mesh's, to the vertices' rounding.
       EXPECT_GE(test::agreement(plain, r, 0.005 * d).worst(), 0.99);
     }

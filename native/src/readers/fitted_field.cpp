@@ -182,6 +182,22 @@ FittedField fit_halving(
   if (!may_halve(scales)) scales.voxel = final_voxel(scales);  // the only fit: final knots now
   FittedField fit = fit_at(scales, control.part(0, 0.5), give_up(scales));
   double part = 0.5;
+  if (scales.wider > scales.feature && may_halve(scales) &&
+      !(fit.report.gave_up || strays(fit.report))) {
+    // The clamp cut the noise's scale and the fit holds there: the noise's scale, if it holds
+    // (MeshScales::wider). Not where three edges span more than the clamp (Blender's primitives):
+    // there the subdivided cube showed 3 of its 24 min ridges from corner to face (confidence
+    // 0.61, the others 0.34-0.36) beside its 12 crests.
+    MeshScales wider = scales;
+    wider.feature = scales.wider;
+    wider.voxel = knot_spacing(wider.feature, size);
+    FittedField f = fit_at(wider, control.part(part, 0.75), give_up(wider));
+    part = 0.75;
+    if (!(f.report.gave_up || strays(f.report))) {
+      fit = std::move(f);
+      scales = wider;
+    }
+  }
   while (may_halve(scales) && (fit.report.gave_up || strays(fit.report))) {
     // Half the scale each time, a quarter when it is far too smooth, down to a few spacings
     // (each fit costs about 4x the last).

@@ -167,6 +167,9 @@ MeshScales sampled_scales(const SourceSpec& spec, double size, double longest, d
   s.feature = spec.scale > 0
                   ? spec.scale
                   : clamped_feature(std::max(kEdgesPerFeature * spacing, noise_scale), size);
+  if (spec.scale <= 0 && spec.resolution <= 0 && noise < kMaxNoise * size &&
+      noise_scale > s.feature)
+    s.wider = std::min(noise_scale, kWidestFeature * size);
   // --resolution counts voxels along the longest side, as for every grid the tool makes.
   s.voxel = spec.resolution > 0 ? longest / spec.resolution : knot_spacing(s.feature, size);
   return s;

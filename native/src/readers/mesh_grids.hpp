@@ -51,7 +51,17 @@ double knot_spacing(double feature, double size, double spacing = 0);
 struct MeshScales {
   double feature = 0, voxel = 0;
   double spacing = 0;  // a mesh's median edge, for knot_spacing (0 for clouds: three knots)
+  // The noise's own scale where the size/4 clamp cut it (at most kWidestFeature of the size;
+  // 0: not cut, or the noise is the kMaxNoise cap and no measure): fit_halving tries it when
+  // the first fit holds.
+  double wider = 0;
 };
+// A scale under the noise's leaves ridges the noise makes: the 50-sample meshed ellipsoid's
+// noise asks for 1.91 (0.32 of its size); at the clamp (1.50) its weak min ridge x = 0 loops at
+// a pole (78 % on the closed form, confidence 0.17, hidden), at 1.91 it is 100 % on (0.89).
+// Starting there instead cost the meshes whose first fit strays anyway (Max Planck 1.15 ->
+// 1.50 s, the kitten 1.21 -> 1.49 s) and rounded the 12-triangle cube (56 -> 117 ridges).
+inline constexpr double kWidestFeature = 1.0 / 3;
 // For samples `spacing` apart (a mesh's median edge, a cloud's point spacing) with `noise` on a
 // surface of typical curvature `kappa`.
 MeshScales sampled_scales(const SourceSpec& spec, double size, double longest, double spacing,
