@@ -43,6 +43,34 @@ TEST(FitHalving, QuartersTheScaleOnlyWhenHalfOfItWouldStrayToo) {
   EXPECT_EQ(scales_tried(16, 3, 0.5), (std::vector<double>{16, 4, 3}));
 }
 
+// Where the clamp cut the noise's scale (MeshScales::wider) and the first fit holds, the
+// noise's scale is fitted too and kept only if it holds as well; a first fit that strays goes
+// down the halving ladder as before, and nothing is widened where halving is not possible.
+TEST(FitHalving, WidensToTheNoisesScaleOnlyAfterAFirstFitThatHolds) {
+  const double size = 100, noise = 1e-3;
+  const auto tried = [&](double start, double wider, double finest, double pass) {
+    MeshScales scales{start, knot_spacing(start, size)};
+    scales.wider = wider;
+    std::vector<double> out;
+    fit_halving(
+        scales, MeshScales{finest, knot_spacing(finest, size)}, SourceSpec{}, size, noise,
+        RunControl{},
+        [&](const MeshScales& s, const RunControl&, std::function<bool(const SplineFitReport&)>) {
+          out.push_back(s.feature);
+          FittedField f;
+          f.report.rms_offset = kDetailRatio * noise * std::pow(s.feature / pass, 2);
+          return f;
+        });
+    out.push_back(scales.feature);  // the accepted one, last
+    return out;
+  };
+  EXPECT_EQ(tried(16, 20, 1, 30), (std::vector<double>{16, 20, 20}));  // both hold
+  EXPECT_EQ(tried(16, 20, 1, 18), (std::vector<double>{16, 20, 16}));  // the wider one strays
+  EXPECT_EQ(tried(16, 20, 1, 9), (std::vector<double>{16, 8, 8}));     // the first strays
+  EXPECT_EQ(tried(16, 0, 1, 30), (std::vector<double>{16, 16}));       // nothing to widen to
+  EXPECT_EQ(tried(16, 20, 16, 30), (std::vector<double>{16, 16}));     // no halving either
+}
+
 // Three knots per feature, five where the feature spans at least kFineKnotSpacings sample
 // spacings (the knots then stay 3 spacings apart); within the size's bounds.
 TEST(FitHalving, KnotsAreFinerOnlyWhereTheEdgesAreMuchFiner) {
