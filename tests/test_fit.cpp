@@ -664,6 +664,10 @@ TEST(MeshFit, CubeGivesTwelveEdgeCrests) {
       edges_found += found;
     }
   EXPECT_EQ(edges_found, 12);
+  // And nothing else: its rounded corners are the fit's, not the mesh's. The confidence takes
+  // the noise uncapped (mesh_noise caps it for the scale only); with the cap, 44 weaker ridges
+  // around the corners and along the edges showed at confidence 0.6-1.
+  EXPECT_EQ(r.ridges.size(), 12u);
 }
 
 }  // namespace

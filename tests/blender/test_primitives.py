@@ -113,6 +113,8 @@ def main():
                                     f"midpoints, {share:.2f} of the ridge length on them")
             else:
                 coverage, stray, crest = edge_crests(ridges)
+                if len(ridges) != 12:  # 56 while the confidence took the capped noise
+                    failures.append(f"cube: {len(ridges)} ridges, not its 12 edge crests")
                 if min(coverage) < 0.9 or stray > 0.02 * crest:
                     failures.append(f"cube: crest cover of its 12 edges {coverage} (need 0.9 "
                                     f"each), {stray} of {crest} crest points off the edges")

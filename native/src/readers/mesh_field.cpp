@@ -128,7 +128,8 @@ double model_size(const std::vector<Vec3>& points) {
 }
 
 double mesh_noise(const MeshMeasures& m, double size) {
-  // A polyhedron of a few faces (a cube) has corners, not noise.
+  // A polyhedron of a few faces (a cube) has corners, not noise: its scale must not grow with
+  // them (the confidence takes the measured noise, mesh_to_surface).
   return std::min(m.noise, kMaxNoise * size);
 }
 
@@ -387,7 +388,10 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
         return fit_mesh(m, vertices, triangles, s, spec, part, inside, std::move(give_up));
       });
 
-  LoadedSource out = fitted_source(fit, spec, SourceKind::Mesh, scales.feature, noise,
+  // The confidence takes the noise as measured: the cap keeps a few-face polyhedron's scale
+  // from growing with its corners, but what its fit puts between them (the default cube's
+  // rounded corners, the lattice of low-poly Suzanne's cranium) is not known from the mesh.
+  LoadedSource out = fitted_source(fit, spec, SourceKind::Mesh, scales.feature, measures.noise,
                                    "the mesh lies", "a smaller --scale keeps them");
   out.world_from_field = frame;
   out.sample_spacing = measures.median_edge;  // the vertices' jitter is white at the edges

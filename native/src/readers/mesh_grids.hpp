@@ -71,7 +71,8 @@ MeshScales mesh_scales(const SourceSpec& spec, double size, double longest,
 // The scale of a few spacings (the floor of sampled_scales): what a fit that lost parts retries
 // with.
 MeshScales finest_scales(double size, double spacing);
-// The measured noise, at most kMaxNoise of the model (a few-face polyhedron has corners).
+// The measured noise, at most kMaxNoise of the model (a few-face polyhedron has corners): the
+// noise the scale and the fit's detail limit follow. The confidence takes it uncapped.
 double mesh_noise(const MeshMeasures& measures, double size);
 
 MeshGrid mesh_level_set(const TriangleMesh& mesh, const SourceSpec& spec,

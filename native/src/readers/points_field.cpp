@@ -202,7 +202,8 @@ LoadedSource points_to_surface(const std::vector<Vec3>& pts, const SourceSpec& s
   // Without this floor exactly placed points (a sphere's) have no noise, and every wiggle the
   // knot grid leaves stands out (3,000 points of a sphere: 16,373 ridges).
   const double sag = spacing * spacing * samples.typical_curvature / 32;
-  const double noise = std::min(std::hypot(samples.noise, sag), kMaxNoise * size);
+  const double measured = std::hypot(samples.noise, sag);
+  const double noise = std::min(measured, kMaxNoise * size);  // the scale's (mesh_noise)
   MeshScales scales =
       sampled_scales(spec, size, cloud.longest, spacing, noise, samples.typical_curvature);
   bool open = false, first = true;
@@ -239,7 +240,7 @@ LoadedSource points_to_surface(const std::vector<Vec3>& pts, const SourceSpec& s
     return level_set_source(std::move(g), spec, SourceKind::Points);
   }
   LoadedSource out =
-      fitted_source(fit, spec, SourceKind::Points, scales.feature, noise, "the points lie",
+      fitted_source(fit, spec, SourceKind::Points, scales.feature, measured, "the points lie",
                     "or the cloud is open: --smoothing 2 gives the distance field of spheres");
   out.world_from_field = frame;
   out.sample_spacing = spacing;
