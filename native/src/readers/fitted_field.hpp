@@ -40,7 +40,8 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
 // quarter, see kQuarterRatio): it strays when it lost parts (thin legs, fingers, ears: more
 // than kLostShare of the samples' weight far from it) or detail (rms offset above kDetailRatio
 // times `noise`). A fit that will be retried gives up early (SplineFitOptions::give_up) when it
-// strays by the margins below.
+// strays by the margins below. A first fit that holds where scales.wider is set (the noise's
+// scale past the size/4 clamp) is followed by one at that scale, kept if it holds too.
 // The fits that decide the scale have three knots per feature; the accepted one is fitted again
 // with five where knot_spacing gives five (scales.spacing). `scales` ends as the last fit's;
 // `size` is the model's (mesh_grids.hpp).

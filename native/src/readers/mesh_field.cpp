@@ -388,7 +388,8 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
         return fit_mesh(m, vertices, triangles, s, spec, part, inside, std::move(give_up));
       });
 
-  // The confidence takes the noise as measured: the cap keeps a few-face polyhedron's scale
+  // The extraction takes the noise as measured (its confidence, its flat and noise-umbilic
+  // seeds, the k1 = k2 note): the cap keeps a few-face polyhedron's scale
   // from growing with its corners, but what its fit puts between them (the default cube's
   // rounded corners, the lattice of low-poly Suzanne's cranium) is not known from the mesh.
   LoadedSource out = fitted_source(fit, spec, SourceKind::Mesh, scales.feature, measures.noise,

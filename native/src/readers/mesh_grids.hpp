@@ -51,9 +51,10 @@ double knot_spacing(double feature, double size, double spacing = 0);
 struct MeshScales {
   double feature = 0, voxel = 0;
   double spacing = 0;  // a mesh's median edge, for knot_spacing (0 for clouds: three knots)
-  // The noise's own scale where the size/4 clamp cut it (at most kWidestFeature of the size;
-  // 0: not cut, or the noise is the kMaxNoise cap and no measure): fit_halving tries it when
-  // the first fit holds.
+  // The scale the noise asks for (noise_feature_scale, at most kMaxEdgesPerFeature spacings)
+  // where the size/4 clamp cut it, at most kWidestFeature of the size; 0: not cut, the noise is
+  // the kMaxNoise cap (no measure), or a cloud (points_field.cpp). fit_halving fits it when the
+  // first fit holds and halving is possible (may_halve), and keeps it if it holds too.
   double wider = 0;
 };
 // A scale under the noise's leaves ridges the noise makes: the 50-sample meshed ellipsoid's
@@ -72,7 +73,8 @@ MeshScales mesh_scales(const SourceSpec& spec, double size, double longest,
 // with.
 MeshScales finest_scales(double size, double spacing);
 // The measured noise, at most kMaxNoise of the model (a few-face polyhedron has corners): the
-// noise the scale and the fit's detail limit follow. The confidence takes it uncapped.
+// noise the scale and the fit's detail limit follow. The extraction's noise (LoadedSource::noise:
+// the confidence, the flat and noise-umbilic seeds, the k1 = k2 note) takes it uncapped.
 double mesh_noise(const MeshMeasures& measures, double size);
 
 MeshGrid mesh_level_set(const TriangleMesh& mesh, const SourceSpec& spec,
