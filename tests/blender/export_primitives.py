@@ -2,7 +2,8 @@
 blender -b --factory-startup --python-exit-code 1 --python export_primitives.py -- OUT_DIR
 uv_sphere.obj (the default UV sphere), ico_sphere.obj (subdivisions 3), cube.obj (the default
 cube), cube_subsurf.obj (Subdivision Surface level 3 applied), suzanne.obj (open: 3 parts, holes at the
-eyes), all triangulated, object units."""
+eyes), low_uv_sphere.obj (8 segments, 6 rings), cone.obj (the default cone), all triangulated,
+object units."""
 import os
 import sys
 
@@ -41,6 +42,10 @@ def main():
     export("cube_subsurf", out)
     bpy.ops.mesh.primitive_monkey_add()
     export("suzanne", out)
+    bpy.ops.mesh.primitive_uv_sphere_add(segments=8, ring_count=6)
+    export("low_uv_sphere", out)
+    bpy.ops.mesh.primitive_cone_add()
+    export("cone", out)
 
 
 main()

@@ -4,6 +4,7 @@ and nowhere else, and so has the cube with Subdivision Surface 3; Suzanne, an op
 closed by its winding number.
     python3 test_primitives.py BLENDER RIDGES_CLI"""
 import json
+import math
 import os
 import subprocess
 import sys
@@ -81,7 +82,8 @@ def main():
                         os.path.join(HERE, "export_primitives.py"), "--", tmp],
                        check=True, capture_output=True, timeout=300)
         failures = []
-        for name in ("uv_sphere", "ico_sphere", "cube", "cube_subsurf", "suzanne"):
+        for name in ("uv_sphere", "ico_sphere", "low_uv_sphere", "cube", "cube_subsurf", "suzanne",
+                     "cone"):
             out = os.path.join(tmp, name + ".json")
             run = subprocess.run([cli, "extract", os.path.join(tmp, name + ".obj"), "-o", out],
                                  capture_output=True, text=True, timeout=300)
@@ -106,6 +108,14 @@ def main():
                     failures.append(f"suzanne: fell back to a shell: {notes}")
                 if not 10 <= len(ridges) <= 1000:
                     failures.append(f"suzanne: {len(ridges)} ridges")
+            elif name == "cone":
+                # Its base rim, one closed crest on the circle of radius 1 at y = -1 (the OBJ is
+                # y-up), and nothing else (106 ridges while the confidence took the capped noise).
+                rim = [r for r in ridges if r["curvature"] == "max" and r["closed"] and
+                       all(abs(p[1] + 1) < 0.1 and abs(math.hypot(p[0], p[2]) - 1) < 0.1
+                           for p in r["points"])]
+                if len(ridges) != 1 or len(rim) != 1:
+                    failures.append(f"cone: {len(ridges)} ridges, {len(rim)} of them its rim")
             elif name == "cube_subsurf":
                 edges, share = subdivided_cube_crests(ridges)
                 if edges < 12 or share < 0.9:
