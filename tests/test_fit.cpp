@@ -265,8 +265,7 @@ ExtractionResult extract_mesh(const TriangleMesh& mesh, LoadedSource* out = null
 // Issue 11's acceptance for the meshed ellipsoid at the defaults, at 100 and 50 samples. At 50
 // the noise asks for a feature scale of 1.91, 0.32 of the size, past the quarter-size clamp
 // (MeshScales::wider): at the clamp the weak min ridge x = 0 was hidden (confidence 0.17) and
-// looped at a pole. At 100
-// samples (20 edges per feature) the fit has five knots per feature
+// looped at a pole. At 100 samples (20 edges per feature) the fit has five knots per feature
 // (knot_spacing): at three, the min ridges' share on the closed form held only where the fit
 // stopped (100 % at 80 iterations, 89 % converged, anything between with any change to the
 // iterate); at five it is 96-100 % at 60, 80, 100, 150 and 400 iterations.

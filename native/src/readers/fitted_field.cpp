@@ -161,6 +161,7 @@ FittedField fit_halving(
                                      double detail_margin = 1) {
     return r.lost_share > lost_margin * kLostShare || r.rms_offset > detail_margin * detail_limit;
   };
+  const auto holds = [&](const FittedField& f) { return !(f.report.gave_up || strays(f.report)); };
   const auto may_halve = [&](const MeshScales& s) {
     return spec.scale <= 0 && spec.resolution <= 0 && finest.feature < s.feature;
   };
@@ -182,8 +183,7 @@ FittedField fit_halving(
   if (!may_halve(scales)) scales.voxel = final_voxel(scales);  // the only fit: final knots now
   FittedField fit = fit_at(scales, control.part(0, 0.5), give_up(scales));
   double part = 0.5;
-  if (scales.wider > scales.feature && may_halve(scales) &&
-      !(fit.report.gave_up || strays(fit.report))) {
+  if (scales.wider > scales.feature && may_halve(scales) && holds(fit)) {
     // The clamp cut the noise's scale and the fit holds there: the noise's scale, if it holds
     // (MeshScales::wider). Not where three edges span more than the clamp (Blender's primitives):
     // there the subdivided cube showed 3 of its 24 min ridges from corner to face (confidence
@@ -193,12 +193,12 @@ FittedField fit_halving(
     wider.voxel = knot_spacing(wider.feature, size);
     FittedField f = fit_at(wider, control.part(part, 0.75), give_up(wider));
     part = 0.75;
-    if (!(f.report.gave_up || strays(f.report))) {
+    if (holds(f)) {
       fit = std::move(f);
       scales = wider;
     }
   }
-  while (may_halve(scales) && (fit.report.gave_up || strays(fit.report))) {
+  while (may_halve(scales) && !holds(fit)) {
     // Half the scale each time, a quarter when it is far too smooth, down to a few spacings
     // (each fit costs about 4x the last).
     const bool far = fit.report.rms_offset > kQuarterRatio * detail_limit;

@@ -156,29 +156,42 @@ double noise_feature_scale(double noise, double kappa) {
   return 2 * std::numbers::pi * std::cbrt(0.5 * noise / (kNoiseShare * kappa * kappa));
 }
 
+namespace {
+
+// The smallest feature that stands out of the noise: where noise of the measured amplitude,
+// smoothed at L, puts less than kNoiseShare of a typical third derivative (curvature^2) into
+// phi (the confidence model of confidence.hpp, inverted), at most kMaxEdgesPerFeature spacings.
+double noise_scale(double noise, double kappa, double spacing) {
+  return std::min(noise_feature_scale(noise, kappa), kMaxEdgesPerFeature * spacing);
+}
+
+}  // namespace
+
 MeshScales sampled_scales(const SourceSpec& spec, double size, double longest, double spacing,
                           double noise, double kappa) {
   MeshScales s;
-  // The smallest feature that stands out of the noise: where noise of the measured amplitude,
-  // smoothed at L, puts less than kNoiseShare of a typical third derivative (curvature^2) into
-  // phi (the confidence model of confidence.hpp, inverted). Clean samplings get a few spacings
-  // (clamped_feature bounds it).
-  const double noise_scale =
-      std::min(noise_feature_scale(noise, kappa), kMaxEdgesPerFeature * spacing);
-  s.feature = spec.scale > 0
-                  ? spec.scale
-                  : clamped_feature(std::max(kEdgesPerFeature * spacing, noise_scale), size);
-  if (spec.scale <= 0 && spec.resolution <= 0 && noise < kMaxNoise * size &&
-      noise_scale > s.feature)
-    s.wider = std::min(noise_scale, kWidestFeature * size);
+  // Clean samplings get a few spacings (clamped_feature bounds it).
+  s.feature =
+      spec.scale > 0
+          ? spec.scale
+          : clamped_feature(
+                std::max(kEdgesPerFeature * spacing, noise_scale(noise, kappa, spacing)), size);
   // --resolution counts voxels along the longest side, as for every grid the tool makes.
   s.voxel = spec.resolution > 0 ? longest / spec.resolution : knot_spacing(s.feature, size);
   return s;
 }
 
 MeshScales mesh_scales(const SourceSpec& spec, double size, double longest, const MeshMeasures& m) {
-  MeshScales s = sampled_scales(spec, size, longest, m.median_edge, mesh_noise(m, size),
-                                m.typical_curvature());
+  const double noise = mesh_noise(m, size), kappa = m.typical_curvature();
+  MeshScales s = sampled_scales(spec, size, longest, m.median_edge, noise, kappa);
+  // Meshes only: the noise's scale where the clamp cut it (MeshScales::wider), unless the noise
+  // is the kMaxNoise cap (no measure). A cloud's, widened, was a little closer to the closed form
+  // at 2.5 times the time (the 50-sample ellipsoid's cloud at 1.99 instead of 1.50: min ridges
+  // 83 % on instead of 79 %, 4.2-4.9 s instead of 1.6-2.2: two whole fits, each with its own
+  // level set of spheres).
+  const double wanted = noise_scale(noise, kappa, m.median_edge);
+  if (spec.scale <= 0 && spec.resolution <= 0 && noise < kMaxNoise * size && wanted > s.feature)
+    s.wider = std::min(wanted, kWidestFeature * size);
   // Meshes only: five knots per feature for the accepted fit where the edges allow
   // (knot_spacing, fit_halving). A cloud's fit there was worse (the 50-sample ellipsoid's
   // cloud: its max ridges 0.87 on the closed form instead of 0.99; 14 ridges instead of 9 at
@@ -389,9 +402,9 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
       });
 
   // The extraction takes the noise as measured (its confidence, its flat and noise-umbilic
-  // seeds, the k1 = k2 note): the cap keeps a few-face polyhedron's scale
-  // from growing with its corners, but what its fit puts between them (the default cube's
-  // rounded corners, the lattice of low-poly Suzanne's cranium) is not known from the mesh.
+  // seeds, the k1 = k2 note): the cap keeps a few-face polyhedron's scale from growing with its
+  // corners, but what its fit puts between them (the default cube's rounded corners, the
+  // lattice of low-poly Suzanne's cranium) is not known from the mesh.
   LoadedSource out = fitted_source(fit, spec, SourceKind::Mesh, scales.feature, measures.noise,
                                    "the mesh lies", "a smaller --scale keeps them");
   out.world_from_field = frame;

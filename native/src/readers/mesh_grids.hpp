@@ -53,7 +53,7 @@ struct MeshScales {
   double spacing = 0;  // a mesh's median edge, for knot_spacing (0 for clouds: three knots)
   // The scale the noise asks for (noise_feature_scale, at most kMaxEdgesPerFeature spacings)
   // where the size/4 clamp cut it, at most kWidestFeature of the size; 0: not cut, the noise is
-  // the kMaxNoise cap (no measure), or a cloud (points_field.cpp). fit_halving fits it when the
+  // the kMaxNoise cap (no measure), or a cloud (mesh_scales sets it). fit_halving fits it when the
   // first fit holds and halving is possible (may_halve), and keeps it if it holds too.
   double wider = 0;
 };

@@ -206,10 +206,6 @@ LoadedSource points_to_surface(const std::vector<Vec3>& pts, const SourceSpec& s
   const double noise = std::min(measured, kMaxNoise * size);  // the scale's (mesh_noise)
   MeshScales scales =
       sampled_scales(spec, size, cloud.longest, spacing, noise, samples.typical_curvature);
-  // Meshes only (MeshScales::wider): the 50-sample ellipsoid's cloud, widened from 1.50 to 1.99,
-  // had min ridges 83 % on the closed form instead of 79 % and max 100 % instead of 99 %, but
-  // took 4.2-4.9 s instead of 1.6-2.2 (two whole fits, each with its own level set of spheres).
-  scales.wider = 0;
   bool open = false, first = true;
   const FittedField fit = fit_halving(
       scales, finest_scales(size, spacing), spec, size, noise, control.part(0.1, 1),
