@@ -109,6 +109,75 @@ TEST(VolumeNoise, ThirdDerivativeNoiseMatchesMonteCarlo) {
   }
 }
 
+// Noise that a scanner has correlated (white noise blurred over `correlation` voxels) does not
+// average away as white noise would, so what it leaves in a field smoothed over several voxels
+// (--scale) is underestimated from single voxels. Measured over block means of the smoothing's
+// width it is not: the model's derivative noise against the Monte Carlo spread over pure noise
+// of the same kind, with and without the blocks.
+struct NoiseRatios {
+  double curvature, third, slope;
+};
+NoiseRatios model_over_monte_carlo(double correlation, double blur, bool blocks) {
+  const int n = 48;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal(0, 1);
+  DenseGrid noise;
+  noise.size = {n, n, n};
+  noise.spacing = {0.5, 0.5, 0.5};
+  noise.values.resize(n * n * n);
+  for (double& v : noise.values) v = normal(rng);
+  if (correlation > 0) blur_grid(noise, {correlation, correlation, correlation});
+  // The noise over a ramp of unit slope (its isosurface a plane), as the model sees a scan.
+  DenseGrid raw = noise;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        raw.values[i + n * (j + n * k)] = 0.5 * i + 0.01 * raw.values[i + n * (j + n * k)];
+  const Vec3 b{blur, blur, blur};
+  DenseGrid smooth = raw;
+  blur_grid(smooth, b);
+  const VoxelNoiseSample sample =
+      sample_voxel_noise(raw, 12, blocks ? noise_block_width(5, b) : Vec3{1, 1, 1});
+  const VolumeNoise model = volume_noise(sample, make_grid_field(smooth, 5), 12, 5, b);
+  blur_grid(noise, b);
+  const BSplineField field = make_grid_field(noise, 5);
+  std::uniform_real_distribution<double> u(5, 0.5 * n - 5.5);
+  double sum2 = 0, sum3 = 0, sum4 = 0;
+  const int count = 20000;
+  for (int i = 0; i < count; ++i) {
+    const FieldJet jet = field.evaluate({u(rng), u(rng), u(rng)}, 4);
+    sum2 += jet(2, 0, 0) * jet(2, 0, 0);
+    sum3 += jet(3, 0, 0) * jet(3, 0, 0);
+    sum4 += jet(4, 0, 0) * jet(4, 0, 0);
+  }
+  const double scale = 0.01;  // the noise's amplitude in `raw`
+  return {model.curvature_sigma / (scale * std::sqrt(sum2 / count)),
+          model.third_sigma / (scale * std::sqrt(sum3 / count)),
+          model.slope_sigma / (scale * std::sqrt(sum4 / count))};
+}
+
+TEST(VolumeNoise, CorrelatedNoiseIsMeasuredAtTheSmoothingsWidth) {
+  for (double blur : {1.5, 3.0}) {
+    for (double correlation : {0.0, 1.0, 2.0}) {
+      const NoiseRatios with = model_over_monte_carlo(correlation, blur, true);
+      const NoiseRatios without = model_over_monte_carlo(correlation, blur, false);
+      for (double r : {with.curvature, with.third, with.slope}) {
+        if (correlation == 0) {
+          EXPECT_NEAR(r, 1, 0.12) << blur;  // white noise: the blocks change nothing
+        } else {
+          EXPECT_GT(r, 0.6) << blur << " " << correlation;
+          EXPECT_LT(r, 2) << blur << " " << correlation;
+        }
+      }
+      // From single voxels alone the correlated noise is underestimated 10-200 times.
+      if (correlation > 0) {
+        for (double r : {without.curvature, without.third, without.slope})
+          EXPECT_LT(r, 0.1) << blur << " " << correlation;
+      }
+    }
+  }
+}
+
 TEST(VolumeNoise, BlurKeepsLinesAndHonoursTheSpacing) {
   const Vec3 b = scale_blur({1, 1, 2}, 12, 5);
   EXPECT_GT(b.x, b.z);

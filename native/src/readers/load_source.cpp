@@ -35,16 +35,16 @@ LoadedSource volume_source(VolumeData&& v, const SourceSpec& spec, const std::st
     out.notices.push_back("no --iso given: using the middle of the value range, " +
                           std::to_string(out.surface.iso));
   }
-  // The scan's own noise, measured in the voxels as read, for the confidence stage; then the
-  // voxels become the field's coefficients (moved, not copied: a volume is held once).
-  const VoxelNoiseSample raw = sample_voxel_noise(v.grid, out.surface.iso);
   // A feature scale above the B-spline's own smooths the voxels first (volume_noise.hpp); the
   // default keeps the volume as given.
-  Vec3 blur{0, 0, 0};
-  if (spec.scale > 0) {
-    blur = scale_blur(v.grid.spacing, spec.scale, spec.degree);
-    blur_grid(v.grid, blur);
-  }
+  const Vec3 blur =
+      spec.scale > 0 ? scale_blur(v.grid.spacing, spec.scale, spec.degree) : Vec3{0, 0, 0};
+  // The scan's own noise, measured in the voxels as read (over blocks as wide as the smoothing
+  // too: scanners correlate it), for the confidence stage; then the voxels become the field's
+  // coefficients (moved, not copied: a volume is held once).
+  const VoxelNoiseSample raw =
+      sample_voxel_noise(v.grid, out.surface.iso, noise_block_width(spec.degree, blur));
+  if (spec.scale > 0) blur_grid(v.grid, blur);
   out.surface.field =
       std::make_shared<BSplineField>(make_grid_field(std::move(v.grid), spec.degree));
   const VolumeNoise noise =

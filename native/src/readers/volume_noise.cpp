@@ -149,6 +149,26 @@ double noise_at(const DenseGrid& grid, const std::vector<Index3>& voxels) {
   return std::sqrt(median(variance) / chi_median);
 }
 
+// The means of whole blocks of `block` voxels (a last partial block is dropped).
+DenseGrid block_means(const DenseGrid& g, const Index3& block) {
+  DenseGrid out;
+  for (int a = 0; a < 3; ++a) out.size[a] = g.size[a] / block[a];
+  out.spacing = {g.spacing.x * block[0], g.spacing.y * block[1], g.spacing.z * block[2]};
+  out.origin = g.origin;
+  out.values.assign(
+      static_cast<std::size_t>(out.size[0]) * out.size[1] * static_cast<std::size_t>(out.size[2]),
+      0.0);
+  const double share = 1.0 / (static_cast<double>(block[0]) * block[1] * block[2]);
+  tbb::parallel_for(0, out.size[2], [&](int k) {
+    for (int dk = 0; dk < block[2]; ++dk)
+      for (int j = 0; j < out.size[1] * block[1]; ++j)
+        for (int i = 0; i < out.size[0] * block[0]; ++i)
+          out.values[at(out.size, i / block[0], j / block[1], k)] +=
+              share * g.values[at(g.size, i, j, k * block[2] + dk)];
+  });
+  return out;
+}
+
 }  // namespace
 
 double voxel_noise(const DenseGrid& grid, double iso) {
@@ -157,13 +177,55 @@ double voxel_noise(const DenseGrid& grid, double iso) {
   return noise_at(grid, surface_voxels(grid, iso));
 }
 
-VoxelNoiseSample sample_voxel_noise(const DenseGrid& grid, double iso) {
+Vec3 noise_block_width(int degree, const Vec3& blur) {
+  const double spline = (degree + 1) / 12.0;
+  Vec3 out{1, 1, 1};
+  for (int a = 0; a < 3; ++a)
+    if (blur[a] > 0)
+      out[a] = std::max(1.0, kNoiseBlockWidth * std::sqrt(spline + blur[a] * blur[a]));
+  return out;
+}
+
+VoxelNoiseSample sample_voxel_noise(const DenseGrid& grid, double iso, const Vec3& width) {
   VoxelNoiseSample out;
   out.spacing = grid.spacing;
   for (int a = 0; a < 3; ++a)
     if (grid.size[a] < 3) return out;
   const std::vector<Index3> voxels = surface_voxels(grid, iso);
-  out.voxel_sigma = noise_at(grid, voxels);
+  out.voxel_sigma = out.measured_sigma = noise_at(grid, voxels);
+  // The white noise per voxel that leaves as much over block means of `block` voxels; 0 where
+  // the blocks are too few to measure.
+  auto white_over = [&](const Index3& block) {
+    if (block[0] * block[1] * block[2] == 1) return out.measured_sigma;
+    const DenseGrid means = block_means(grid, block);
+    for (int a = 0; a < 3; ++a)
+      if (means.size[a] < 3) return 0.0;
+    return noise_at(means, surface_voxels(means, iso)) *
+           std::sqrt(static_cast<double>(block[0]) * block[1] * block[2]);
+  };
+  // Whole blocks just under and over the width, interpolated in the logarithms of the noise and
+  // of the block's volume (a width of 2.3 voxels is neither 2 nor 3; rounding would make the
+  // confidence jump between nearby scales, and between a scan and its block average).
+  Index3 lo, hi;
+  double volume = 1, lo_volume = 1, hi_volume = 1;
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = std::max(1, static_cast<int>(std::floor(width[a])));
+    hi[a] = std::max(1, static_cast<int>(std::ceil(width[a])));
+    volume *= std::max(1.0, width[a]);
+    lo_volume *= lo[a];
+    hi_volume *= hi[a];
+  }
+  if (hi_volume > 1 && out.measured_sigma > 0) {
+    const double at_lo = white_over(lo), at_hi = lo == hi ? at_lo : white_over(hi);
+    if (at_lo > 0 && at_hi > 0) {
+      const double t = hi_volume > lo_volume
+                           ? std::log(volume / lo_volume) / std::log(hi_volume / lo_volume)
+                           : 0;
+      out.block_width = width;
+      out.block_white = std::exp((1 - t) * std::log(at_lo) + t * std::log(at_hi));
+      out.voxel_sigma = std::max(out.voxel_sigma, out.block_white);
+    }
+  }
   const std::size_t stride = std::max<std::size_t>(1, voxels.size() / 4000);
   for (std::size_t v = 0; v < voxels.size(); v += stride) {
     const Index3 c = voxels[v];
@@ -176,13 +238,17 @@ VoxelNoiseSample sample_voxel_noise(const DenseGrid& grid, double iso) {
 
 VolumeNoise volume_noise(const DenseGrid& raw, const BSplineField& field, double iso, int degree,
                          const Vec3& blur) {
-  return volume_noise(sample_voxel_noise(raw, iso), field, iso, degree, blur);
+  return volume_noise(sample_voxel_noise(raw, iso, noise_block_width(degree, blur)), field, iso,
+                      degree, blur);
 }
 
 VolumeNoise volume_noise(const VoxelNoiseSample& raw, const BSplineField& field, double iso,
                          int degree, const Vec3& blur) {
   VolumeNoise out;
   out.voxel_sigma = raw.voxel_sigma;
+  out.measured_sigma = raw.measured_sigma;
+  out.block_width = raw.block_width;
+  out.block_white = raw.block_white;
   if (!(out.voxel_sigma > 0)) return out;
   // |grad f| at voxel centres next to the isosurface (within half a voxel of it, to first order).
   std::vector<double> gradients;
@@ -223,12 +289,20 @@ void weigh_by_noise(LoadedSource& source, const VolumeNoise& noise) {
   source.noise = 2 * noise.noise;
   source.feature_scale = noise.feature_scale;
   source.slope_noise = 2 * noise.slope_sigma;
-  char text[200];
+  char text[320];
   std::snprintf(text, sizeof text,
                 "the voxels' noise is %.3g (rms, near the isosurface, where |grad| is %.3g): "
                 "ridges are weighed against it",
-                noise.voxel_sigma, noise.gradient);
+                noise.measured_sigma, noise.gradient);
   source.notices.push_back(text);
+  if (noise.voxel_sigma > noise.measured_sigma) {
+    std::snprintf(text, sizeof text,
+                  "the noise is correlated: over block means of %.2g x %.2g x %.2g voxels, the "
+                  "smoothing's width, it is that of white noise of %.3g per voxel; ridges at "
+                  "this feature scale are weighed against that",
+                  noise.block_width.x, noise.block_width.y, noise.block_width.z, noise.voxel_sigma);
+    source.notices.push_back(text);
+  }
 }
 
 Vec3 scale_blur(const Vec3& spacing, double feature_scale, int degree) {

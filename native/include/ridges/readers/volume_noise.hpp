@@ -18,7 +18,10 @@ namespace ridges {
 double voxel_noise(const DenseGrid& grid, double iso);
 
 struct VolumeNoise {
-  double voxel_sigma = 0;      // voxel_noise
+  double voxel_sigma = 0;     // the white noise per voxel of VoxelNoiseSample
+  double measured_sigma = 0;  // voxel_noise
+  Vec3 block_width{1, 1, 1};  // and over block means (VoxelNoiseSample)
+  double block_white = 0;
   double gradient = 0;         // median |grad f| at the isosurface
   double curvature_sigma = 0;  // noise of the surface's curvatures
   double third_sigma = 0;      // noise of its third derivatives (phi, the umbilic cubic)
@@ -31,12 +34,31 @@ struct VolumeNoise {
 // What volume_noise needs of the voxels as read: their noise and where the field's gradient is
 // measured (voxel centres next to the isosurface, at most about 4000). Taken before the voxels
 // become the field's coefficients, so that they need not be kept beside them.
+//
+// Scanners correlate their noise (a CT's reconstruction kernel), so it does not average away as
+// white noise would: the CT head's is 73 at single voxels and 139 over 2x2x2 block means, where
+// white noise would leave 26. A field smoothed over several voxels (--scale) keeps that slower
+// noise, so it is measured again over block means of about the smoothing's width
+// (noise_block_width) and taken as the white noise per voxel that would leave as much there (block
+// sigma times sqrt(voxels per block)) where that is more. White noise gives the same either way.
 struct VoxelNoiseSample {
-  double voxel_sigma = 0;  // voxel_noise
+  double voxel_sigma = 0;     // the white noise per voxel the model passes through the kernel
+  double measured_sigma = 0;  // voxel_noise of the voxels themselves
+  Vec3 block_width{1, 1, 1};  // voxels per block mean measured too (1 x 1 x 1: none)
+  double block_white = 0;     // the white noise per voxel that leaves as much there
   Vec3 spacing{1, 1, 1};
   std::vector<Vec3> points;
 };
-VoxelNoiseSample sample_voxel_noise(const DenseGrid& raw, double iso);
+// The blocks' width (voxels, fractional) along each axis: kNoiseBlockWidth times the standard
+// deviation of the B-spline kernel and the blur together, where there is a blur; 1 elsewhere,
+// so the volume as given keeps its single-voxel measure. With 2 the model is 0.73-1.76 times
+// the Monte Carlo spread of the field's second to fourth derivatives over white noise blurred
+// by 1 and 2 voxels and smoothed by 1.5 and 3 (from single voxels: 0.005-0.09), and 0.92-1.02
+// over white noise (test_volume_noise.cpp; 1.4 gave 0.27-0.82).
+inline constexpr double kNoiseBlockWidth = 2;
+Vec3 noise_block_width(int degree, const Vec3& blur);
+VoxelNoiseSample sample_voxel_noise(const DenseGrid& raw, double iso,
+                                    const Vec3& block_width = {1, 1, 1});
 
 // `raw`: the voxels as read (their noise is measured there); `blur`: the Gaussian (standard
 // deviations in voxels per axis) that smoothed them into the field's coefficients.
