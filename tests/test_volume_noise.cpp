@@ -3,6 +3,7 @@
 // and Gaussian smoothing that must keep polynomials and honour the voxel spacing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -253,6 +254,16 @@ TEST(VolumeNoise, FogVdbMeasuresTheSameNoiseAsTheRawFile) {
   EXPECT_NEAR(vdb.noise, raw.noise, 0.02 * raw.noise);
   EXPECT_NEAR(vdb.slope_noise, raw.slope_noise, 0.02 * raw.slope_noise);
   EXPECT_NEAR(vdb.feature_scale, raw.feature_scale, 1e-6 * raw.feature_scale);
+  // --scale does not smooth VDB volumes: said, and the volume is as without it.
+  spec.scale = 1.5;
+  const LoadedSource scaled = load_source(spec);
+  EXPECT_TRUE(std::any_of(scaled.notices.begin(), scaled.notices.end(), [](const auto& n) {
+    return n.find("does not smooth VDB volumes") != std::string::npos;
+  }));
+  EXPECT_EQ(scaled.noise, vdb.noise);
+  EXPECT_FALSE(std::any_of(vdb.notices.begin(), vdb.notices.end(), [](const auto& n) {
+    return n.find("does not smooth") != std::string::npos;
+  }));
 }
 
 }  // namespace

@@ -33,6 +33,12 @@ CASES = {
                 "confidence 0.5 against the scan's measured noise are hidden",
                 ["{data}/volumes/cranium_ct_int16_256x256x108.nhdr", "--iso", "400",
                  "--thickness", "0.0012", "--view", "200", "10"], True),
+    "ct-head-10mm": ("CT head at bone level, --scale 10 (mm): the scan smoothed to 10 mm "
+                     "features, its correlated noise measured at that width; the orbits, the "
+                     "nasal aperture, the zygomatic arches and the cranial defect's rim as long "
+                     "crests (this scan has no mandible)",
+                     ["{data}/volumes/cranium_ct_int16_256x256x108.nhdr", "--iso", "400",
+                      "--scale", "10", "--thickness", "0.0012", "--view", "200", "10"], True),
     "walnut": ("Walnut CT (isovalue 4000; the holder behind it), defaults (confidence 0.5)",
                ["{data}/volumes/walnut.nhdr", "--iso", "4000", "--thickness", "0.0012",
                 "--view", "215", "20"], True),

@@ -173,6 +173,11 @@ LoadedSource load_vdb(const std::string& path, const SourceSpec& spec) {
     out = vdb_grid_source<openvdb::DoubleGrid>(converted, spec.degree);
   }
   out.kind = "vdb";
+  // Said, not silently dropped: the add-on's Feature scale reaches here too.
+  if (spec.scale > 0)
+    out.notices.push_back(
+        "--scale does not smooth VDB volumes yet: the volume is used as given (NRRD, NIfTI and "
+        "raw volumes are smoothed)");
   if (level_set) {
     out.surface.interior =
         spec.interior.value_or(source_defaults(SourceKind::VdbLevelSet).interior);
