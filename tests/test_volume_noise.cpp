@@ -166,7 +166,7 @@ TEST(VolumeNoise, CorrelatedNoiseIsMeasuredAtTheSmoothingsWidth) {
         if (correlation == 0) {
           EXPECT_NEAR(r, 1, 0.12) << blur;  // white noise: the blocks change nothing
         } else {
-          EXPECT_GT(r, 0.6) << blur << " " << correlation;
+          EXPECT_GT(r, 0.45) << blur << " " << correlation;
           EXPECT_LT(r, 2) << blur << " " << correlation;
         }
       }
@@ -236,6 +236,33 @@ TEST(VolumeNoise, ConfidenceKeepsTheTrueRidgesOfANoisyScan) {
   EXPECT_GE(kept.covered[0], 0.6);
   EXPECT_EQ(kept.umbilics_near, 4u);
   EXPECT_EQ(kept.umbilics_spurious, 0u);
+}
+
+// load_source measures the noise at the smoothing's width under --scale: a scan whose noise
+// is correlated says so and weighs its ridges against more noise; white noise does not.
+TEST(VolumeNoise, ScaledScansMeasureCorrelatedNoiseAtTheSmoothingsWidth) {
+  auto load = [](const DenseGrid& g, double scale) {
+    const test::TempDir tmp;
+    SourceSpec spec;
+    spec.iso = 0;
+    spec.scale = scale;
+    test::write_raw_volume(g, tmp.file("scan.raw"), spec);
+    return load_source(spec);
+  };
+  auto says_correlated = [](const LoadedSource& s) {
+    return std::any_of(s.notices.begin(), s.notices.end(), [](const auto& n) {
+      return n.find("the noise is correlated") != std::string::npos;
+    });
+  };
+  const DenseGrid white = ellipsoid_volume(0.15, 3e-4, 9);
+  DenseGrid correlated = ellipsoid_volume(0.15, 3e-3, 9);
+  blur_grid(correlated, {1, 1, 1});
+  for (const DenseGrid* g : {&white, static_cast<const DenseGrid*>(&correlated)}) {
+    const LoadedSource given = load(*g, 0), scaled = load(*g, 2);
+    EXPECT_FALSE(says_correlated(given));
+    EXPECT_EQ(says_correlated(scaled), g == &correlated);
+    ASSERT_GT(scaled.slope_noise, 0);
+  }
 }
 
 // A fog VDB of the same scan (the add-on's way in) measures the same noise as the raw file.

@@ -178,15 +178,15 @@ double voxel_noise(const DenseGrid& grid, double iso) {
 }
 
 Vec3 noise_block_width(int degree, const Vec3& blur) {
+  // 1 where there is no blur, growing from there without a jump.
   const double spline = (degree + 1) / 12.0;
-  Vec3 out{1, 1, 1};
+  Vec3 out;
   for (int a = 0; a < 3; ++a)
-    if (blur[a] > 0)
-      out[a] = std::max(1.0, kNoiseBlockWidth * std::sqrt(spline + blur[a] * blur[a]));
+    out[a] = 1 + kNoiseBlockWidth * (std::sqrt(spline + blur[a] * blur[a]) - std::sqrt(spline));
   return out;
 }
 
-VoxelNoiseSample sample_voxel_noise(const DenseGrid& grid, double iso, const Vec3& width) {
+VoxelNoiseSample sample_voxel_noise(const DenseGrid& grid, double iso, Vec3 width) {
   VoxelNoiseSample out;
   out.spacing = grid.spacing;
   for (int a = 0; a < 3; ++a)
@@ -194,36 +194,39 @@ VoxelNoiseSample sample_voxel_noise(const DenseGrid& grid, double iso, const Vec
   const std::vector<Index3> voxels = surface_voxels(grid, iso);
   out.voxel_sigma = out.measured_sigma = noise_at(grid, voxels);
   // The white noise per voxel that leaves as much over block means of `block` voxels; 0 where
-  // the blocks are too few to measure.
+  // no block's 3x3x3 neighbourhood straddles the isosurface.
   auto white_over = [&](const Index3& block) {
     if (block[0] * block[1] * block[2] == 1) return out.measured_sigma;
     const DenseGrid means = block_means(grid, block);
-    for (int a = 0; a < 3; ++a)
-      if (means.size[a] < 3) return 0.0;
     return noise_at(means, surface_voxels(means, iso)) *
            std::sqrt(static_cast<double>(block[0]) * block[1] * block[2]);
   };
-  // Whole blocks just under and over the width, interpolated in the logarithms of the noise and
-  // of the block's volume (a width of 2.3 voxels is neither 2 nor 3; rounding would make the
-  // confidence jump between nearby scales, and between a scan and its block average).
+  // Whole blocks just under and over the width (at most a third of the grid, so that 3 means
+  // remain), interpolated in the logarithms of the noise and of the block's volume: a width of
+  // 2.3 voxels is neither 2 nor 3, and rounding would make the confidence jump between nearby
+  // scales, and between a scan and its block average.
   Index3 lo, hi;
   double volume = 1, lo_volume = 1, hi_volume = 1;
   for (int a = 0; a < 3; ++a) {
-    lo[a] = std::max(1, static_cast<int>(std::floor(width[a])));
-    hi[a] = std::max(1, static_cast<int>(std::ceil(width[a])));
-    volume *= std::max(1.0, width[a]);
+    width[a] = std::clamp(width[a], 1.0, std::floor(grid.size[a] / 3.0));
+    lo[a] = static_cast<int>(std::floor(width[a]));
+    hi[a] = static_cast<int>(std::ceil(width[a]));
+    volume *= width[a];
     lo_volume *= lo[a];
     hi_volume *= hi[a];
   }
   if (hi_volume > 1 && out.measured_sigma > 0) {
     const double at_lo = white_over(lo), at_hi = lo == hi ? at_lo : white_over(hi);
-    if (at_lo > 0 && at_hi > 0) {
-      const double t = hi_volume > lo_volume
-                           ? std::log(volume / lo_volume) / std::log(hi_volume / lo_volume)
-                           : 0;
+    const double t = at_hi > 0 && hi_volume > lo_volume
+                         ? std::log(volume / lo_volume) / std::log(hi_volume / lo_volume)
+                         : 0;
+    const double white =
+        at_lo > 0 ? std::exp((1 - t) * std::log(at_lo) + t * std::log(at_hi > 0 ? at_hi : at_lo))
+                  : 0;
+    // Above the sampling scatter of white noise's two measures (a few per cent).
+    if (white > kCorrelatedMargin * out.measured_sigma) {
       out.block_width = width;
-      out.block_white = std::exp((1 - t) * std::log(at_lo) + t * std::log(at_hi));
-      out.voxel_sigma = std::max(out.voxel_sigma, out.block_white);
+      out.block_white = out.voxel_sigma = white;
     }
   }
   const std::size_t stride = std::max<std::size_t>(1, voxels.size() / 4000);
@@ -290,12 +293,13 @@ void weigh_by_noise(LoadedSource& source, const VolumeNoise& noise) {
   source.feature_scale = noise.feature_scale;
   source.slope_noise = 2 * noise.slope_sigma;
   char text[320];
+  const bool correlated = noise.voxel_sigma > noise.measured_sigma;
   std::snprintf(text, sizeof text,
-                "the voxels' noise is %.3g (rms, near the isosurface, where |grad| is %.3g): "
-                "ridges are weighed against it",
-                noise.measured_sigma, noise.gradient);
+                "the voxels' noise is %.3g (rms, near the isosurface, where |grad| is %.3g)%s",
+                noise.measured_sigma, noise.gradient,
+                correlated ? "" : ": ridges are weighed against it");
   source.notices.push_back(text);
-  if (noise.voxel_sigma > noise.measured_sigma) {
+  if (correlated) {
     std::snprintf(text, sizeof text,
                   "the noise is correlated: over block means of %.2g x %.2g x %.2g voxels, the "
                   "smoothing's width, it is that of white noise of %.3g per voxel; ridges at "

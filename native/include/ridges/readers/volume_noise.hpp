@@ -49,16 +49,21 @@ struct VoxelNoiseSample {
   Vec3 spacing{1, 1, 1};
   std::vector<Vec3> points;
 };
-// The blocks' width (voxels, fractional) along each axis: kNoiseBlockWidth times the standard
-// deviation of the B-spline kernel and the blur together, where there is a blur; 1 elsewhere,
-// so the volume as given keeps its single-voxel measure. With 2 the model is 0.73-1.76 times
-// the Monte Carlo spread of the field's second to fourth derivatives over white noise blurred
-// by 1 and 2 voxels and smoothed by 1.5 and 3 (from single voxels: 0.005-0.09), and 0.92-1.02
-// over white noise (test_volume_noise.cpp; 1.4 gave 0.27-0.82).
+// The blocks' width (voxels, fractional) along each axis: 1 plus kNoiseBlockWidth times what the
+// blur adds to the standard deviation of the B-spline kernel (so 1, the single-voxel measure of
+// the volume as given, where there is no blur, and no jump where a blur starts). With 2 the
+// model is 0.52-1.27 times the Monte Carlo spread of the field's second to fourth derivatives
+// over white noise blurred by 1 and 2 voxels and smoothed by 1.5 and 3 (from single voxels:
+// 0.005-0.09), and 0.90-0.96 over white noise (test_volume_noise.cpp). It counts the structure
+// a quadratic over 3 block means cannot follow as noise too (thin bone, sharp edges at an
+// angle): the CT head's 139, 140, 143 over 2, 3, 4 voxel blocks do not fall as correlated noise
+// alone would, so part of what it hides at large scales is fine structure, not noise.
 inline constexpr double kNoiseBlockWidth = 2;
+// The block measure counts where it is more than this times the single voxels' (white noise's
+// two measures scatter by a few per cent).
+inline constexpr double kCorrelatedMargin = 1.1;
 Vec3 noise_block_width(int degree, const Vec3& blur);
-VoxelNoiseSample sample_voxel_noise(const DenseGrid& raw, double iso,
-                                    const Vec3& block_width = {1, 1, 1});
+VoxelNoiseSample sample_voxel_noise(const DenseGrid& raw, double iso, Vec3 block_width = {1, 1, 1});
 
 // `raw`: the voxels as read (their noise is measured there); `blur`: the Gaussian (standard
 // deviations in voxels per axis) that smoothed them into the field's coefficients.
