@@ -84,7 +84,7 @@ def parse(argv):
     p.add_argument("--iso", type=float)
     p.add_argument("--grid", default="")
     p.add_argument("--scale", type=float, default=0.0,
-                   help="feature scale in model units (closed meshes, NRRD/NIfTI/raw volumes; "
+                   help="feature scale in model units (closed meshes, volumes; "
                         "0: from the mesh, volumes as given)")
     p.add_argument("--resolution", type=int, default=0)
     p.add_argument("--smoothing", type=int, default=-1)

@@ -52,9 +52,10 @@ class RidgesSettings(bpy.types.PropertyGroup):
     scale: FloatProperty(
         name="Feature Scale", default=0.0, soft_max=10.0, precision=4, subtype="DISTANCE",
         **_limits("scale", False, True),
-        description="Closed meshes: the size of the smallest feature that counts, in the "
-                    "object's units (0: chosen from the mesh, a few edges or more where the "
-                    "mesh is noisy)")
+        description="The size of the smallest feature that counts. Meshes: in the object's "
+                    "units (0: chosen from the mesh, a few edges or more where the mesh is "
+                    "noisy). Volumes: in the grid's units, the voxels are smoothed to it first "
+                    "(0: as given)")
     resolution: IntProperty(
         name="Resolution", default=0, soft_max=1024, **_limits("resolution", True, True),
         description="Meshes: knots of the field along the longest side (0: automatic, three "

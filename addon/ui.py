@@ -33,8 +33,7 @@ class RIDGES_PT_extract(SidebarPanel, bpy.types.Panel):
             sub = row.row()
             sub.active = s.use_iso
             sub.prop(s, "iso")
-        else:
-            col.prop(s, "scale")
+        col.prop(s, "scale")
         col.prop(s, "surface_mesh")
         for name, (progress, stage) in operators.running.items():
             layout.label(text=f"{name}: {stage} {100 * progress:.0f} % (Esc cancels)",

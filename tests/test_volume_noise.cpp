@@ -281,16 +281,26 @@ TEST(VolumeNoise, FogVdbMeasuresTheSameNoiseAsTheRawFile) {
   EXPECT_NEAR(vdb.noise, raw.noise, 0.02 * raw.noise);
   EXPECT_NEAR(vdb.slope_noise, raw.slope_noise, 0.02 * raw.slope_noise);
   EXPECT_NEAR(vdb.feature_scale, raw.feature_scale, 1e-6 * raw.feature_scale);
-  // --scale does not smooth VDB volumes: said, and the volume is as without it.
+  // --scale smooths a VDB volume as it does the raw file: the same field near the surface and
+  // the same noise model (the blocks of the correlated-noise measure included).
   spec.scale = 1.5;
-  const LoadedSource scaled = load_source(spec);
-  EXPECT_TRUE(std::any_of(scaled.notices.begin(), scaled.notices.end(), [](const auto& n) {
-    return n.find("does not smooth VDB volumes") != std::string::npos;
-  }));
-  EXPECT_EQ(scaled.noise, vdb.noise);
-  EXPECT_FALSE(std::any_of(vdb.notices.begin(), vdb.notices.end(), [](const auto& n) {
-    return n.find("does not smooth") != std::string::npos;
-  }));
+  const LoadedSource vdb_scaled = load_source(spec);
+  SourceSpec raw_spec;
+  raw_spec.iso = 0;
+  raw_spec.scale = 1.5;
+  test::write_raw_volume(noisy, tmp.file("ellipsoid_scan.raw"), raw_spec);
+  const LoadedSource raw_scaled = load_source(raw_spec);
+  EXPECT_NEAR(vdb_scaled.slope_noise, raw_scaled.slope_noise, 0.02 * raw_scaled.slope_noise);
+  EXPECT_NEAR(vdb_scaled.noise, raw_scaled.noise, 0.02 * raw_scaled.noise);
+  EXPECT_LT(raw_scaled.slope_noise, 0.5 * raw.slope_noise);  // smoothed: less noise
+  for (const Vec3 world : {Vec3{3, 0, 0}, Vec3{0, -2, 0}, Vec3{0, 0, 1}, Vec3{1.5, 1.2, 0.5}}) {
+    const FieldJet a =
+        vdb_scaled.surface.field->evaluate(vdb_scaled.world_from_field.apply_inverse(world), 2);
+    const FieldJet b =
+        raw_scaled.surface.field->evaluate(raw_scaled.world_from_field.apply_inverse(world), 2);
+    EXPECT_NEAR(a.value(), b.value(), 1e-5) << world.x << " " << world.y << " " << world.z;
+    EXPECT_NEAR(norm(a.gradient()), norm(b.gradient()), 1e-4);
+  }
 }
 
 }  // namespace

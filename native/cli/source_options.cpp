@@ -25,7 +25,7 @@ void SourceOptions::add_to(CLI::App& command) {
   command.add_option("--scale", scale,
                      "Feature scale: the size of the smallest feature that counts, in model "
                      "units. Closed meshes: default from the mesh, at least 3 median edge "
-                     "lengths, more where its vertices are noisy. NRRD, NIfTI and raw volumes: "
+                     "lengths, more where its vertices are noisy. Volumes (NRRD, NIfTI, raw, VDB): "
                      "default as given; a larger scale smooths the voxels first (Gaussian, "
                      "per-axis spacing honoured). Closed point clouds: as meshes, from the "
                      "point spacing (open ones, and with --smoothing or --resolution: the "

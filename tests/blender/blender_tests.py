@@ -521,7 +521,7 @@ class AddonTest(unittest.TestCase):
         bpy.context.view_layer.update()
         self.assertEqual(self.extract(obj), {"FINISHED"})
         _, typed = self.curves_of(obj.name)
-        got = [v.co for v in typed["umbilics"].data.vertices]
+        got = [v.co.copy() for v in typed["umbilics"].data.vertices]
         self.assertEqual(len(got), 4)
         world = [p + obj.location for p in umbilics_body()]
         for p in got:
@@ -542,6 +542,19 @@ class AddonTest(unittest.TestCase):
             self.assertEqual(scene_snapshot(), before)
         finally:
             s.grid = ""
+        # The Feature scale reaches a volume object's VDB too: the grid is smoothed first, so
+        # the umbilics move a little and stay near their places.
+        s.scale = 0.6
+        try:
+            self.assertEqual(self.extract(obj), {"FINISHED"})
+        finally:
+            s.scale = 0.0
+        _, typed = self.curves_of(obj.name)
+        smoothed = [v.co.copy() for v in typed["umbilics"].data.vertices]
+        self.assertEqual(len(smoothed), 4)
+        for p in smoothed:
+            self.assertLess(min((p - w).length for w in world), 3 * A / 64)
+        self.assertGreater(max(min((p - q).length for q in got) for p in smoothed), 1e-4)
 
     def test_vdb_sequence_uses_the_current_frame(self):
         tmp = os.environ["RIDGES_TMP"]

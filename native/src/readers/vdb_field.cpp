@@ -2,9 +2,13 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "memory_guard.hpp"
 #include "ridges/error.hpp"
 #include "ridges/field/dense_grid.hpp"
+#include "ridges/readers/volume_noise.hpp"
 #include "vdb_coefficients.hpp"
 
 namespace ridges {
@@ -26,7 +30,8 @@ constexpr double kDenseRatio = 8;
 // are checked on reading).
 template <typename GridT>
 std::shared_ptr<const CoefficientSource> dense_coefficients(const GridT& grid,
-                                                            openvdb::Coord offset, Index3 dim) {
+                                                            openvdb::Coord offset, Index3 dim,
+                                                            const Vec3& blur) {
   std::vector<double> values(static_cast<std::size_t>(dim[0]) * dim[1] * dim[2]);
   tbb::parallel_for(0, dim[2], [&](int k) {
     typename GridT::ConstAccessor acc = grid.getConstAccessor();
@@ -35,6 +40,13 @@ std::shared_ptr<const CoefficientSource> dense_coefficients(const GridT& grid,
       for (int i = 0; i < dim[0]; ++i)
         values[n++] = static_cast<double>(acc.getValue(offset + openvdb::Coord(i, j, k)));
   });
+  if (blur.x > 0 || blur.y > 0 || blur.z > 0) {
+    DenseGrid g;
+    g.size = dim;
+    g.values = std::move(values);
+    blur_grid(g, blur);
+    values = std::move(g.values);
+  }
   try {
     return std::make_shared<DenseCoefficients>(dim, std::move(values));
   } catch (const Error&) {
@@ -44,7 +56,8 @@ std::shared_ptr<const CoefficientSource> dense_coefficients(const GridT& grid,
 }  // namespace
 
 template <typename GridT>
-LoadedSource vdb_grid_source(typename GridT::ConstPtr grid, int degree) {
+LoadedSource vdb_grid_source(typename GridT::ConstPtr grid, int degree, double feature_scale,
+                             Vec3* applied_blur) {
   const openvdb::math::Transform& xform = grid->transform();
   if (!xform.isLinear()) throw Error("the VDB grid's transform is not linear; not supported");
   const openvdb::Mat4d m = xform.baseMap()->getAffineMap()->getMat4();
@@ -77,8 +90,12 @@ LoadedSource vdb_grid_source(typename GridT::ConstPtr grid, int degree) {
   check_memory(32.0 * static_cast<double>(grid->activeVoxelCount()), "the VDB grid",
                "it has " + std::to_string(grid->activeVoxelCount()) +
                    " active voxels (active tiles count in full); deactivate or prune them");
-  // Pad by the degree so the domain reaches past the active region into the background.
-  const int pad = degree + 2;
+  // A feature scale's Gaussian (volume_noise.hpp), as for voxel volumes.
+  const Vec3 blur = feature_scale > 0 ? scale_blur(scale, feature_scale, degree) : Vec3{0, 0, 0};
+  const bool blurred = blur.x > 0 || blur.y > 0 || blur.z > 0;
+  // Pad by the degree so the domain reaches past the active region into the background, and by
+  // the blur's reach so that the background is smoothed into it as it is.
+  const int pad = degree + 2 + static_cast<int>(std::ceil(3 * std::max({blur.x, blur.y, blur.z})));
   const openvdb::Coord offset = active.min() - openvdb::Coord(pad);
   const openvdb::Coord dim = active.dim() + openvdb::Coord(2 * pad);
   const Index3 size{dim.x(), dim.y(), dim.z()};
@@ -88,15 +105,24 @@ LoadedSource vdb_grid_source(typename GridT::ConstPtr grid, int degree) {
       (box <= kDenseAlways || box <= kDenseRatio * static_cast<double>(grid->activeVoxelCount())) &&
       fits_in_memory(9 * box + 32.0 * static_cast<double>(grid->activeVoxelCount()));
   std::shared_ptr<const CoefficientSource> coefficients;
-  if (dense) coefficients = dense_coefficients(*grid, offset, size);
-  if (!coefficients) coefficients = std::make_shared<VdbCoefficients<GridT>>(grid, offset, size);
+  if (dense) coefficients = dense_coefficients(*grid, offset, size, blur);
+  if (applied_blur) *applied_blur = coefficients ? blur : Vec3{0, 0, 0};
+  if (!coefficients) {
+    if (blurred)
+      out.notices.push_back(
+          "the VDB grid is too sparse to copy dense: --scale does not smooth it, it is used as "
+          "given");
+    coefficients = std::make_shared<VdbCoefficients<GridT>>(grid, offset, size);
+  }
   const Vec3 origin{scale.x * offset.x(), scale.y * offset.y(), scale.z * offset.z()};
   out.surface.field =
       std::make_shared<BSplineField>(make_uniform_field(coefficients, scale, origin, degree));
   return out;
 }
 
-template LoadedSource vdb_grid_source<openvdb::FloatGrid>(openvdb::FloatGrid::ConstPtr, int);
-template LoadedSource vdb_grid_source<openvdb::DoubleGrid>(openvdb::DoubleGrid::ConstPtr, int);
+template LoadedSource vdb_grid_source<openvdb::FloatGrid>(openvdb::FloatGrid::ConstPtr, int, double,
+                                                          Vec3*);
+template LoadedSource vdb_grid_source<openvdb::DoubleGrid>(openvdb::DoubleGrid::ConstPtr, int,
+                                                           double, Vec3*);
 
 }  // namespace ridges

@@ -80,7 +80,7 @@ constexpr double kMaxNoiseVoxels = 1 << 25;
 // A fog volume's noise (volume_noise.hpp), measured on a dense copy of its active box laid out
 // in the field's coordinates (voxel ijk at scale * ijk, as vdb_grid_source puts it).
 template <typename GridT>
-void weigh_vdb_noise(const GridT& grid, LoadedSource& out, int degree) {
+void weigh_vdb_noise(const GridT& grid, LoadedSource& out, int degree, const Vec3& blur) {
   const openvdb::CoordBBox box = grid.evalActiveVoxelBoundingBox();
   const double count = static_cast<double>(box.dim().x()) * box.dim().y() * box.dim().z();
   if (box.empty() || count > kMaxNoiseVoxels || !fits_in_memory(8 * count)) {
@@ -99,7 +99,7 @@ void weigh_vdb_noise(const GridT& grid, LoadedSource& out, int degree) {
     for (int j = box.min().y(); j <= box.max().y(); ++j)
       for (int i = box.min().x(); i <= box.max().x(); ++i)
         dense.values[n++] = acc.getValue(openvdb::Coord(i, j, k));
-  weigh_by_noise(out, volume_noise(dense, *out.surface.field, out.surface.iso, degree));
+  weigh_by_noise(out, volume_noise(dense, *out.surface.field, out.surface.iso, degree, blur));
 }
 
 }  // namespace
@@ -138,6 +138,7 @@ LoadedSource load_vdb(const std::string& path, const SourceSpec& spec) {
     throw Error(path + ": cannot read grid '" + chosen->name + "' (" + e.what() + ")");
   }
   LoadedSource out;
+  Vec3 blur{0, 0, 0};  // what --scale smoothed the values by (vdb_grid_source)
   const bool level_set = base->getGridClass() == openvdb::GRID_LEVEL_SET;
   double max_value = 0;
   bool any = false;
@@ -154,12 +155,12 @@ LoadedSource load_vdb(const std::string& path, const SourceSpec& spec) {
     for (auto it = f->cbeginValueOn(); it; ++it) note_max(*it);
     if (!std::isfinite(f->background()))
       throw Error(path + ": grid '" + chosen->name + "' has a background that is not finite");
-    out = vdb_grid_source<openvdb::FloatGrid>(f, spec.degree);
+    out = vdb_grid_source<openvdb::FloatGrid>(f, spec.degree, spec.scale, &blur);
   } else if (auto d = openvdb::gridPtrCast<openvdb::DoubleGrid>(base)) {
     for (auto it = d->cbeginValueOn(); it; ++it) note_max(*it);
     if (!std::isfinite(d->background()))
       throw Error(path + ": grid '" + chosen->name + "' has a background that is not finite");
-    out = vdb_grid_source<openvdb::DoubleGrid>(d, spec.degree);
+    out = vdb_grid_source<openvdb::DoubleGrid>(d, spec.degree, spec.scale, &blur);
   } else {
     openvdb::DoubleGrid::Ptr converted;
     if (auto i = openvdb::gridPtrCast<openvdb::Int32Grid>(base))
@@ -170,14 +171,9 @@ LoadedSource load_vdb(const std::string& path, const SourceSpec& spec) {
       throw Error(path + ": grid '" + chosen->name + "' of type " + chosen->type +
                   " is not supported");
     for (auto it = converted->cbeginValueOn(); it; ++it) note_max(*it);
-    out = vdb_grid_source<openvdb::DoubleGrid>(converted, spec.degree);
+    out = vdb_grid_source<openvdb::DoubleGrid>(converted, spec.degree, spec.scale, &blur);
   }
   out.kind = "vdb";
-  // Said, not silently dropped: the add-on's Feature scale reaches here too.
-  if (spec.scale > 0)
-    out.notices.push_back(
-        "--scale does not smooth VDB volumes yet: the volume is used as given (NRRD, NIfTI and "
-        "raw volumes are smoothed)");
   if (level_set) {
     out.surface.interior =
         spec.interior.value_or(source_defaults(SourceKind::VdbLevelSet).interior);
@@ -191,9 +187,9 @@ LoadedSource load_vdb(const std::string& path, const SourceSpec& spec) {
                             " (half its largest value) used; set it with --iso");
     // A fog volume is data (a scan, a simulation): its noise weighs its ridges.
     if (auto f = openvdb::gridPtrCast<openvdb::FloatGrid>(base))
-      weigh_vdb_noise(*f, out, spec.degree);
+      weigh_vdb_noise(*f, out, spec.degree, blur);
     else if (auto d = openvdb::gridPtrCast<openvdb::DoubleGrid>(base))
-      weigh_vdb_noise(*d, out, spec.degree);
+      weigh_vdb_noise(*d, out, spec.degree, blur);
   }
   return out;
 }
