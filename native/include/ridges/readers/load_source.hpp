@@ -30,7 +30,8 @@ struct SourceSpec {
   std::optional<Interior> interior;  // unset: the source's default (DESIGN.md section 1)
   std::string grid;                  // VDB grid name (default: the first scalar grid)
   // The size of the smallest feature that counts, in model units (0: from the data: a few median
-  // edges of a mesh; a volume as given). Closed meshes and NRRD / NIfTI / raw volumes so far.
+  // edges of a mesh; a volume as given). Closed meshes and point clouds, NRRD / NIfTI / raw and
+  // VDB volumes (those copied dense) so far.
   double scale = 0;
   int resolution = 0;  // meshes and point clouds: voxels along the longest side (0: automatic;
                        // 128 for point clouds and open meshes wound both ways)
