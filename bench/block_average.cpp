@@ -13,37 +13,12 @@
 #include "ridges/error.hpp"
 #include "ridges/readers/file_type.hpp"
 #include "ridges/readers/volume_files.hpp"
+#include "ridges/readers/volume_noise.hpp"
 #include "ridges/run/extraction_run.hpp"
 #include "support/raw_volume.hpp"
 #include "support/ridge_agreement.hpp"
 
 using namespace ridges;
-
-namespace {
-
-// Mean of each 2x2x2 block (a last odd layer is dropped); voxel centres move to the blocks'.
-DenseGrid block_average(const DenseGrid& g) {
-  DenseGrid out;
-  for (int a = 0; a < 3; ++a) out.size[a] = g.size[a] / 2;
-  out.spacing = 2 * g.spacing;
-  out.origin = g.origin + 0.5 * g.spacing;
-  out.values.resize(static_cast<std::size_t>(out.size[0]) * out.size[1] * out.size[2]);
-  auto at = [](const Index3& n, int i, int j, int k) {
-    return static_cast<std::size_t>(i) +
-           static_cast<std::size_t>(n[0]) * (j + static_cast<std::size_t>(n[1]) * k);
-  };
-  for (int k = 0; k < out.size[2]; ++k)
-    for (int j = 0; j < out.size[1]; ++j)
-      for (int i = 0; i < out.size[0]; ++i) {
-        double sum = 0;
-        for (int d = 0; d < 8; ++d)
-          sum += g.values[at(g.size, 2 * i + (d & 1), 2 * j + (d >> 1 & 1), 2 * k + (d >> 2))];
-        out.values[at(out.size, i, j, k)] = sum / 8;
-      }
-  return out;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   std::string path;
@@ -62,7 +37,7 @@ int main(int argc, char** argv) {
   try {
     const FileType type = file_type(path);
     const VolumeData volume = type == FileType::Nifti ? read_nifti(path) : read_nrrd(path);
-    const DenseGrid half = block_average(volume.grid);
+    const DenseGrid half = block_means(volume.grid, {2, 2, 2});
     // The block average as a raw file in the volume's own frame (its orientation is dropped
     // from both, so they stay comparable).
     const std::string raw = (std::filesystem::temp_directory_path() / "ridges_block.raw").string();

@@ -57,6 +57,24 @@ TEST(VolumeNoise, MeasuresTheWhiteNoiseAddedToASmoothVolume) {
   }
 }
 
+// The rms of the field's second, third and fourth x-derivatives at `count` random points of the
+// cube [lo, hi]^3: the Monte Carlo spread the noise model is checked against.
+struct DerivativeSpread {
+  double second, third, fourth;
+};
+DerivativeSpread derivative_spread(const BSplineField& field, double lo, double hi,
+                                   std::mt19937_64& rng, int count = 20000) {
+  std::uniform_real_distribution<double> u(lo, hi);
+  double sum2 = 0, sum3 = 0, sum4 = 0;
+  for (int i = 0; i < count; ++i) {
+    const FieldJet jet = field.evaluate({u(rng), u(rng), u(rng)}, 4);
+    sum2 += jet(2, 0, 0) * jet(2, 0, 0);
+    sum3 += jet(3, 0, 0) * jet(3, 0, 0);
+    sum4 += jet(4, 0, 0) * jet(4, 0, 0);
+  }
+  return {std::sqrt(sum2 / count), std::sqrt(sum3 / count), std::sqrt(sum4 / count)};
+}
+
 // The field's third derivative over a volume of pure white noise, at random points: its
 // spread is what volume_noise predicts from the kernel (with and without a blur).
 TEST(VolumeNoise, ThirdDerivativeNoiseMatchesMonteCarlo) {
@@ -69,20 +87,10 @@ TEST(VolumeNoise, ThirdDerivativeNoiseMatchesMonteCarlo) {
     g.values.resize(40 * 40 * 40);
     for (double& v : g.values) v = noise(rng);
     blur_grid(g, {blur, blur, blur});
-    const BSplineField field = make_grid_field(g, 5);
-    std::uniform_real_distribution<double> u(3, 16.5);
-    double sum2 = 0, sum3 = 0, sum4 = 0;
-    const int n = 20000;
-    for (int i = 0; i < n; ++i) {
-      const FieldJet jet = field.evaluate({u(rng), u(rng), u(rng)}, 4);
-      sum2 += jet(2, 0, 0) * jet(2, 0, 0);
-      sum3 += jet(3, 0, 0) * jet(3, 0, 0);
-      sum4 += jet(4, 0, 0) * jet(4, 0, 0);
-    }
     // volume_noise divides by |grad f| and averages the axes: on a cube of voxels and a ramp of
     // unit slope (its isosurface a plane) it predicts each axis's own spread per unit noise.
-    const double predicted2 = std::sqrt(sum2 / n), predicted3 = std::sqrt(sum3 / n),
-                 predicted4 = std::sqrt(sum4 / n);
+    const DerivativeSpread spread = derivative_spread(make_grid_field(g, 5), 3, 16.5, rng);
+    const double predicted2 = spread.second, predicted3 = spread.third, predicted4 = spread.fourth;
     EXPECT_GT(predicted3, 0);
     // The model's ratio of third to second derivative noise is independent of the gradient.
     VolumeNoise model;
@@ -141,20 +149,11 @@ NoiseRatios model_over_monte_carlo(double correlation, double blur, bool blocks)
       sample_voxel_noise(raw, 12, blocks ? noise_block_width(5, b) : Vec3{1, 1, 1});
   const VolumeNoise model = volume_noise(sample, make_grid_field(smooth, 5), 12, 5, b);
   blur_grid(noise, b);
-  const BSplineField field = make_grid_field(noise, 5);
-  std::uniform_real_distribution<double> u(5, 0.5 * n - 5.5);
-  double sum2 = 0, sum3 = 0, sum4 = 0;
-  const int count = 20000;
-  for (int i = 0; i < count; ++i) {
-    const FieldJet jet = field.evaluate({u(rng), u(rng), u(rng)}, 4);
-    sum2 += jet(2, 0, 0) * jet(2, 0, 0);
-    sum3 += jet(3, 0, 0) * jet(3, 0, 0);
-    sum4 += jet(4, 0, 0) * jet(4, 0, 0);
-  }
+  const DerivativeSpread spread =
+      derivative_spread(make_grid_field(noise, 5), 5, 0.5 * n - 5.5, rng);
   const double scale = 0.01;  // the noise's amplitude in `raw`
-  return {model.curvature_sigma / (scale * std::sqrt(sum2 / count)),
-          model.third_sigma / (scale * std::sqrt(sum3 / count)),
-          model.slope_sigma / (scale * std::sqrt(sum4 / count))};
+  return {model.curvature_sigma / (scale * spread.second),
+          model.third_sigma / (scale * spread.third), model.slope_sigma / (scale * spread.fourth)};
 }
 
 TEST(VolumeNoise, CorrelatedNoiseIsMeasuredAtTheSmoothingsWidth) {

@@ -149,12 +149,13 @@ double noise_at(const DenseGrid& grid, const std::vector<Index3>& voxels) {
   return std::sqrt(median(variance) / chi_median);
 }
 
-// The means of whole blocks of `block` voxels (a last partial block is dropped).
+}  // namespace
+
 DenseGrid block_means(const DenseGrid& g, const Index3& block) {
   DenseGrid out;
   for (int a = 0; a < 3; ++a) out.size[a] = g.size[a] / block[a];
   out.spacing = {g.spacing.x * block[0], g.spacing.y * block[1], g.spacing.z * block[2]};
-  out.origin = g.origin;
+  for (int a = 0; a < 3; ++a) out.origin[a] = g.origin[a] + 0.5 * (block[a] - 1) * g.spacing[a];
   out.values.assign(
       static_cast<std::size_t>(out.size[0]) * out.size[1] * static_cast<std::size_t>(out.size[2]),
       0.0);
@@ -168,8 +169,6 @@ DenseGrid block_means(const DenseGrid& g, const Index3& block) {
   });
   return out;
 }
-
-}  // namespace
 
 double voxel_noise(const DenseGrid& grid, double iso) {
   for (int a = 0; a < 3; ++a)

@@ -84,6 +84,10 @@ void weigh_by_noise(LoadedSource& source, const VolumeNoise& noise);
 // spacing honoured); 0 where the B-spline alone is already that smooth.
 Vec3 scale_blur(const Vec3& spacing, double feature_scale, int degree);
 
+// The means of whole blocks of `block` voxels, each at its block's centre (a last partial block
+// is dropped): what a scanner with voxels that many times larger would record.
+DenseGrid block_means(const DenseGrid& grid, const Index3& block);
+
 // The grid's values convolved with that Gaussian (separable, truncated at 3 sigma, edges
 // clamped). Throws ridges::Error when the kernel would be wider than the grid.
 void blur_grid(DenseGrid& grid, const Vec3& blur);
