@@ -48,6 +48,7 @@ target_link_libraries(ridges_surface PUBLIC ridges_field)
 
 ridges_library(ridges_extract
   src/extract/extraction_result.cpp
+  src/extract/input_proximity.cpp
   src/extract/ridge_jet.cpp
   src/extract/segment_index.cpp
   src/extract/surface_cells.cpp

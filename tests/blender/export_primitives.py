@@ -2,7 +2,8 @@
 blender -b --factory-startup --python-exit-code 1 --python export_primitives.py -- OUT_DIR
 uv_sphere.obj (the default UV sphere), ico_sphere.obj (subdivisions 3), cube.obj (the default
 cube), cube_subsurf.obj (Subdivision Surface level 3 applied), suzanne.obj (open: 3 parts, holes at the
-eyes), low_uv_sphere.obj (8 segments, 6 rings), cone.obj (the default cone), all triangulated,
+eyes), low_uv_sphere.obj (8 segments, 6 rings), cone.obj (the default cone), cylinder.obj (the default
+cylinder), all triangulated,
 object units."""
 import os
 import sys
@@ -46,6 +47,8 @@ def main():
     export("low_uv_sphere", out)
     bpy.ops.mesh.primitive_cone_add()
     export("cone", out)
+    bpy.ops.mesh.primitive_cylinder_add()
+    export("cylinder", out)
 
 
 main()

@@ -1,7 +1,8 @@
 """Blender's primitives, exported to OBJ by Blender itself, through `ridges extract` at its
 defaults: spheres have no ridges and say so; the default cube has crests along its 12 edges
 and nowhere else, and so has the cube with Subdivision Surface 3; Suzanne, an open mesh, is
-closed by its winding number.
+closed by its winding number; the cylinder's ridges lie on it (its fit's own sheets past the cap
+rims are not shown) and crest both rims.
     python3 test_primitives.py BLENDER RIDGES_CLI"""
 import json
 import math
@@ -75,6 +76,28 @@ def subdivided_cube_crests(ridges):
     return len(found), on / total if total else 0.0
 
 
+def cylinder_distance(p):
+    """Distance from p to the surface of Blender's default cylinder (radius 1, |y| <= 1 in the
+    y-up OBJ; its 32-gon is within 0.005 of the circle)."""
+    r, y = math.hypot(p[0], p[2]), abs(p[1])
+    if r <= 1 and y <= 1:
+        return min(1 - r, 1 - y)
+    return math.hypot(max(r - 1, 0), max(y - 1, 0))
+
+
+def rim_cover(ridges, y, near=0.15, bins=32):
+    """How many of `bins` azimuth sectors of the rim circle at height y max ridges pass within
+    `near` of."""
+    hit = set()
+    for r in ridges:
+        if r["curvature"] != "max":
+            continue
+        for p in r["points"]:
+            if abs(p[1] - y) < near and abs(math.hypot(p[0], p[2]) - 1) < near:
+                hit.add(int((math.atan2(p[2], p[0]) + math.pi) / (2 * math.pi) * bins) % bins)
+    return len(hit)
+
+
 def main():
     blender, cli = sys.argv[1], sys.argv[2]
     with tempfile.TemporaryDirectory() as tmp:
@@ -83,7 +106,7 @@ def main():
                        check=True, capture_output=True, timeout=300)
         failures = []
         for name in ("uv_sphere", "ico_sphere", "low_uv_sphere", "cube", "cube_subsurf", "suzanne",
-                     "cone"):
+                     "cone", "cylinder"):
             out = os.path.join(tmp, name + ".json")
             run = subprocess.run([cli, "extract", os.path.join(tmp, name + ".obj"), "-o", out],
                                  capture_output=True, text=True, timeout=300)
@@ -116,6 +139,16 @@ def main():
                            for p in r["points"])]
                 if len(ridges) != 1 or len(rim) != 1:
                     failures.append(f"cone: {len(ridges)} ridges, {len(rim)} of them its rim")
+            elif name == "cylinder":
+                # Its fit closes a thin ring past each cap's rim, 0.26-0.31 off the mesh; 14
+                # ridges on them (two 6.2 long) were shown until their confidence became 0 there.
+                far = max([cylinder_distance(p) for r in ridges for p in r["points"]] +
+                          [cylinder_distance(u["position"]) for u in result["umbilics"]],
+                          default=0)
+                cover = [rim_cover(ridges, y) for y in (1, -1)]
+                if far > 0.1 or min(cover) < 29:
+                    failures.append(f"cylinder: a ridge or umbilic {far:.3f} off the mesh (0.1 "
+                                    f"at most); its rims crested in {cover} of 32 sectors")
             elif name == "cube_subsurf":
                 edges, share = subdivided_cube_crests(ridges)
                 if edges < 12 or share < 0.9:

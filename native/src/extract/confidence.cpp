@@ -1,8 +1,12 @@
 #include "ridges/extract/confidence.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+
+#include "ridges/extract/input_proximity.hpp"
 
 namespace ridges {
 
@@ -30,27 +34,37 @@ double ConfidenceModel::point_confidence(double phi_slope, double separation, do
          confidence_of(std::abs(separation) / curvature_noise());
 }
 
+double ConfidenceModel::on_input(Vec3 p) const {
+  return !input || input->near(p) ? 1.0 : 0.0;
+}
+
 ConfidenceModel confidence_model(const ExtractionOptions& o) {
-  return {o.noise, o.feature_scale, o.slope_noise, o.sample_spacing};
+  return {o.noise, o.feature_scale, o.slope_noise, o.sample_spacing, o.input};
 }
 
 double confidence_of(double z) {
   return 1 - std::exp(-0.5 * z * z);
 }
 
-void assess_ridges(std::vector<Ridge>& ridges, const ConfidenceModel& model) {
+long long assess_ridges(std::vector<Ridge>& ridges, const ConfidenceModel& model) {
   const bool exact = model.exact();
-  for (Ridge& r : ridges) {
+  std::vector<char> off(ridges.size(), 0);
+  // Ridges in parallel: finding the input near every point is most of this stage.
+  tbb::parallel_for(std::size_t{0}, ridges.size(), [&](std::size_t index) {
+    Ridge& r = ridges[index];
     const std::size_t n = r.points.size();
     r.confidence = 1;
     r.point_confidence.assign(n, 1.0);
-    if (exact || n == 0) continue;
+    if (n == 0 || (exact && !model.input)) return;
     // Umbilic points (slope 0) take their neighbour's value, as their class does.
     for (std::size_t i = 0; i < n; ++i) {
       std::size_t j = i;
       if (r.phi_slope[i] == 0 && n > 1) j = i + 1 < n ? i + 1 : i - 1;
       const double k = r.curvature == Curvature::Max ? r.k1[j] : r.k2[j];
-      r.point_confidence[i] = model.point_confidence(r.phi_slope[j], r.k1[j] - r.k2[j], k);
+      const double on = model.on_input(r.points[i]);
+      if (on == 0) off[index] = 1;
+      r.point_confidence[i] =
+          on * (exact ? 1.0 : model.point_confidence(r.phi_slope[j], r.k1[j] - r.k2[j], k));
     }
     double sum = 0, length = 0;
     for (std::size_t i = 0; i + 1 < n; ++i) {
@@ -59,13 +73,20 @@ void assess_ridges(std::vector<Ridge>& ridges, const ConfidenceModel& model) {
       length += l;
     }
     r.confidence = length > 0 ? sum / length : r.point_confidence[0];
-  }
+  });
+  return std::count(off.begin(), off.end(), 1);
 }
 
-void assess_umbilics(std::vector<Umbilic>& umbilics, const ConfidenceModel& model) {
+long long assess_umbilics(std::vector<Umbilic>& umbilics, const ConfidenceModel& model) {
   const bool exact = model.exact();
   const double sigma = exact ? 0.0 : model.third_derivative_noise();
-  for (Umbilic& u : umbilics) u.confidence = exact ? 1.0 : confidence_of(u.cubic / sigma);
+  long long off_input = 0;
+  for (Umbilic& u : umbilics) {
+    const double on = model.on_input(u.position);
+    off_input += on == 0;
+    u.confidence = on * (exact ? 1.0 : confidence_of(u.cubic / sigma));
+  }
+  return off_input;
 }
 
 }  // namespace ridges

@@ -6,10 +6,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "ridges/error.hpp"
 #include "ridges/extract/classification.hpp"
 #include "ridges/extract/confidence.hpp"
+#include "ridges/extract/input_proximity.hpp"
 #include "ridges/extract/non_generic.hpp"
 #include "ridges/extract/seeds.hpp"
 #include "ridges/extract/surface_cells.hpp"
@@ -179,8 +181,18 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   for (std::vector<Ridge>& ridges : traced.ridges) classify_ridges(ridges, plan.diagonal);
   timer.stage("classification");
 
-  for (std::vector<Ridge>& ridges : traced.ridges) assess_ridges(ridges, model);
-  assess_umbilics(umbilics.umbilics, model);
+  for (std::vector<Ridge>& ridges : traced.ridges)
+    stats.ridges_off_input += assess_ridges(ridges, model);
+  stats.umbilics_off_input = assess_umbilics(umbilics.umbilics, model);
+  if (stats.ridges_off_input + stats.umbilics_off_input > 0) {
+    char radius[32];
+    std::snprintf(radius, sizeof radius, "%.3g", options.input->radius());
+    stats.notes.push_back(
+        std::to_string(stats.ridges_off_input) + " ridges and " +
+        std::to_string(stats.umbilics_off_input) + " umbilics are in part farther than " + radius +
+        " from the input, where the fitted surface is not the input's (a sheet of the fit's "
+        "own, or a rounded corner): confidence 0 there");
+  }
   timer.stage("confidence");
 
   // The user's filters, in the user's units.

@@ -44,8 +44,10 @@ TracingResult trace_ridges(const Surface& s, const SeedSet& seeds,
     };
     auto on_traced = [&](Vec3 p) { return index.distance(p, drop_radius) < drop_radius; };
     auto stands_out = [&](const RidgeJet& j) {
-      if (o.skip_seeds_below <= 0 || o.confidence.point_confidence(norm(j.grad_phi), j.separation(),
-                                                                   j.k) >= o.skip_seeds_below)
+      if (o.skip_seeds_below <= 0 ||
+          o.confidence.on_input(j.position) *
+                  o.confidence.point_confidence(norm(j.grad_phi), j.separation(), j.k) >=
+              o.skip_seeds_below)
         return true;
       ++skipped[c];
       return false;

@@ -68,6 +68,7 @@ Json result_to_json(const ExtractionResult& result, const Json& source, const Js
        {{"ridges", s.ridges_below_confidence},
         {"umbilics", s.umbilics_below_confidence},
         {"seeds", s.seeds_below_confidence}}},
+      {"off_input", {{"ridges", s.ridges_off_input}, {"umbilics", s.umbilics_off_input}}},
       {"non_generic", s.non_generic},
       {"notes", s.notes}};
   return doc;

@@ -18,6 +18,7 @@
 #include "memory_guard.hpp"
 #include "mesh_grids.hpp"
 #include "ridges/error.hpp"
+#include "ridges/extract/input_proximity.hpp"
 #include "ridges/fit/mesh_frame.hpp"
 #include "ridges/fit/mesh_measures.hpp"
 #include "ridges/fit/surface_samples.hpp"
@@ -409,6 +410,9 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
                                    "the mesh lies", "a smaller --scale keeps them");
   out.world_from_field = frame;
   out.sample_spacing = measures.median_edge;  // the vertices' jitter is white at the edges
+  // Farther than the fit's "lost" distance the field's surface is not the mesh's.
+  out.input = std::make_shared<InputProximity>(std::move(vertices), triangles,
+                                               SplineFitOptions{}.lost_fraction * scales.feature);
   if (!open_notice.empty()) out.notices.push_back(open_notice);
   add_repair_notices(m, out);
   return out;

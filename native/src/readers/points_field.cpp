@@ -11,6 +11,7 @@
 #include "memory_guard.hpp"
 #include "mesh_grids.hpp"
 #include "ridges/error.hpp"
+#include "ridges/extract/input_proximity.hpp"
 #include "ridges/fit/mesh_frame.hpp"
 #include "ridges/fit/point_samples.hpp"
 #include "ridges/point_grid.hpp"
@@ -244,6 +245,10 @@ LoadedSource points_to_surface(const std::vector<Vec3>& pts, const SourceSpec& s
                     "or the cloud is open: --smoothing 2 gives the distance field of spheres");
   out.world_from_field = frame;
   out.sample_spacing = spacing;
+  // As for meshes (mesh_field.cpp), and a spacing more: between points the surface is not known.
+  out.input =
+      std::make_shared<InputProximity>(std::move(local), std::vector<std::array<std::int32_t, 3>>{},
+                                       SplineFitOptions{}.lost_fraction * scales.feature + spacing);
   return out;
 }
 

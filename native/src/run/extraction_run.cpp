@@ -8,6 +8,7 @@
 
 #include "ridges/error.hpp"
 #include "ridges/extract/extract_ridges.hpp"
+#include "ridges/extract/input_proximity.hpp"
 #include "ridges/extract/surface_extent.hpp"
 #include "ridges/readers/file_type.hpp"
 #include "ridges/readers/mesh_source.hpp"
@@ -54,6 +55,7 @@ ExtractionOptions options_for_source(ExtractionOptions base, const LoadedSource&
   base.feature_scale = source.feature_scale;
   base.slope_noise = source.slope_noise;
   base.sample_spacing = source.sample_spacing;
+  base.input = source.input;
   return base;
 }
 
@@ -97,6 +99,8 @@ RunResult run_extraction(const RunRequest& request, const RunControl& control) {
     run.surface =
         isosurface_mesh(source.surface, run.result.cells,
                         surface_mesh_spacing(*source.surface.field, run.result.surface_extent));
+    if (run.options.input)
+      drop_pieces_off_input(run.surface->vertices, run.surface->triangles, *run.options.input);
   }
   run.notices = source.notices;
   run.notices.insert(run.notices.end(), run.result.stats.notes.begin(),

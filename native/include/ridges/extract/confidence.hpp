@@ -25,8 +25,13 @@
 // 0.3 L / e times, phi1's 0.12-0.2 L / e times) and 1.1-1.9 times it at 4-7 edges. 10 spacings
 // keeps it at or above every measured spread (the closest: phi1's slope at 12.8 edges with
 // vertex jitter, 1.06). The knot grid's own error is not in it (README, "Meshes").
+//
+// A fitted field's surface farther from its input than the fit's own "lost" distance
+// (ExtractionOptions::input, input_proximity.hpp) is not the input's: ridge points and umbilics
+// there have confidence 0, so they are hidden by default and kept with --min-confidence 0.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "ridges/extract/extraction_options.hpp"
@@ -44,6 +49,7 @@ struct ConfidenceModel {
   double feature_scale = 0;  // the scale its field was made for
   double slope_noise = 0;    // of |grad_S phi|; 0: sigma / (L / 2), the mesh model
   double spacing = 0;        // of the samples whose white noise it is (0: pass = 1)
+  std::shared_ptr<const InputProximity> input;  // where the input lies (null: everywhere)
   bool exact() const { return !(noise > 0 && feature_scale > 0); }
   double pass() const;  // the share of the noise a fit at feature_scale keeps
   // Uncertainty of third derivatives (phi, b) at this scale.
@@ -53,16 +59,20 @@ struct ConfidenceModel {
   double phi_slope_noise(double k) const;
   // A ridge point's: that of |grad_S phi| times that of |k1 - k2|; 1 for an exact surface.
   double point_confidence(double phi_slope, double separation, double k) const;
+  // 0 where the surface is farther from the input than `input` allows, else 1.
+  double on_input(Vec3 p) const;
 };
 
-// The model of a run's options (noise, feature_scale, slope_noise, sample_spacing).
+// The model of a run's options (noise, feature_scale, slope_noise, sample_spacing, input).
 ConfidenceModel confidence_model(const ExtractionOptions& options);
 
 double confidence_of(double z);
 
 // Fills Ridge::point_confidence and Ridge::confidence (the length-weighted mean); 1 for an
-// exact surface. Needs phi_slope per point (the tracer's).
-void assess_ridges(std::vector<Ridge>& ridges, const ConfidenceModel& model);
-void assess_umbilics(std::vector<Umbilic>& umbilics, const ConfidenceModel& model);
+// exact surface. Needs phi_slope per point (the tracer's). Returns how many ridges have points
+// off the input.
+long long assess_ridges(std::vector<Ridge>& ridges, const ConfidenceModel& model);
+// Returns how many umbilics are off the input.
+long long assess_umbilics(std::vector<Umbilic>& umbilics, const ConfidenceModel& model);
 
 }  // namespace ridges

@@ -2,7 +2,11 @@
 // for any scale. Their allowed ranges are in run/settings.hpp (one table for every front end).
 #pragma once
 
+#include <memory>
+
 namespace ridges {
+
+class InputProximity;  // input_proximity.hpp
 
 struct ExtractionOptions {
   bool max_ridges = true;  // trace ridges of k1
@@ -35,6 +39,9 @@ struct ExtractionOptions {
   // point spacing): a fit at a feature scale of many spacings averages it (confidence.hpp).
   // 0: all of it is kept.
   double sample_spacing = 0;
+  // Where the input lies, for fields fitted to it (LoadedSource::input): no seed or umbilic is
+  // taken farther from it. Null: the whole surface is the input's.
+  std::shared_ptr<const InputProximity> input;
   // Ridges and umbilics below this confidence (0..1) are dropped. 0 keeps everything.
   double min_confidence = 0;
   int max_points_per_ridge = 200000;

@@ -61,6 +61,9 @@ struct ExtractionStats {
   long long ridges_below_confidence = 0;  // dropped by ExtractionOptions::min_confidence
   long long umbilics_below_confidence = 0;
   long long seeds_below_confidence = 0;  // started no ridge: below half of min_confidence
+  // Traced ridges with points, and umbilics, farther from the input than
+  // ExtractionOptions::input allows (confidence 0 there).
+  long long ridges_off_input = 0, umbilics_off_input = 0;
   bool non_generic = false;  // umbilic or ridge-everywhere regions dominate (spheres, tori)
   std::vector<std::string> notes;
 };

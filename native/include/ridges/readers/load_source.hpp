@@ -2,6 +2,7 @@
 // or a polynomial on a box) into a Surface, choosing the reader by file type.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +13,8 @@
 #include "ridges/surface/surface.hpp"
 
 namespace ridges {
+
+class InputProximity;  // extract/input_proximity.hpp
 
 // A headerless volume: dimensions and voxel type come from the user.
 struct RawSpec {
@@ -54,6 +57,8 @@ struct LoadedSource {
   double slope_noise = 0;     // ExtractionOptions::slope_noise (0: from noise and scale)
   double sample_spacing = 0;  // ExtractionOptions::sample_spacing (meshes, point clouds)
   double flat_curvature = 0;  // suggested ExtractionOptions::flat_curvature (source_defaults.hpp)
+  // Fitted fields: where the input lies, in field coordinates (ExtractionOptions::input).
+  std::shared_ptr<const InputProximity> input;
 };
 
 // File types by extension (file_type.hpp): .rbs, .vdb, .nrrd/.nhdr, .nii/.nii.gz, .raw,

@@ -1,0 +1,50 @@
+// Where the input lies, for fields fitted to it (meshes, point clouds). A fit can close a sheet
+// of its own where the input has none: Blender's default cylinder gets a thin ring past each
+// cap's rim, 0.36 to 0.44 of the feature scale off the mesh, with rings of max ridges and short
+// min ridges on it. The extraction takes no seed and no umbilic farther than `radius` from the
+// input, so nothing is traced on such a sheet; the surface itself is left as fitted.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "ridges/point_grid.hpp"
+#include "ridges/vec3.hpp"
+
+namespace ridges {
+
+class InputProximity {
+ public:
+  // Triangles index `vertices`; a cloud passes no triangles and its points are the input.
+  // Degenerate triangles count by their edges.
+  InputProximity(std::vector<Vec3> vertices,
+                 const std::vector<std::array<std::int32_t, 3>>& triangles, double radius);
+
+  // True when some triangle (or point) of the input lies within the radius of p.
+  bool near(Vec3 p) const;
+  double radius() const { return radius_; }
+
+ private:
+  // Triangles are filed under the hash cells of a lattice on them (radius / 2 apart, so every
+  // point of a triangle is within radius / (2 sqrt 3) of a lattice point); cells are that much
+  // wider than the radius, so a triangle within the radius of p is filed in p's cell or in one
+  // of the 26 around it.
+  std::vector<Vec3> vertices_;
+  std::vector<std::array<std::int32_t, 3>> triangles_;
+  std::unordered_map<std::int64_t, std::vector<std::int32_t>> cells_;
+  PointGrid points_;  // a cloud's points
+  double radius_, cell_;
+};
+
+// Drops the connected pieces of a triangle mesh (the isosurface's, --surface-mesh) with no vertex
+// near the input, and the vertices only they used; returns how many triangles went.
+long long drop_pieces_off_input(std::vector<Vec3>& vertices,
+                                std::vector<std::array<int, 3>>& triangles,
+                                const InputProximity& input);
+
+// Squared distance from p to the triangle (a, b, c); a degenerate one's is to its edges.
+double squared_distance_to_triangle(Vec3 p, Vec3 a, Vec3 b, Vec3 c);
+
+}  // namespace ridges

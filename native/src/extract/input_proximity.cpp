@@ -1,0 +1,131 @@
+#include "ridges/extract/input_proximity.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ridges {
+
+namespace {
+
+double squared_distance_to_segment(Vec3 p, Vec3 a, Vec3 b) {
+  const Vec3 ab = b - a;
+  const double length2 = dot(ab, ab);
+  const double t = length2 > 0 ? std::clamp(dot(p - a, ab) / length2, 0.0, 1.0) : 0.0;
+  const Vec3 d = p - (a + t * ab);
+  return dot(d, d);
+}
+
+std::int64_t cell_key(Vec3 p, double cell) {
+  return spatial_hash_key(static_cast<std::int64_t>(std::floor(p.x / cell)),
+                          static_cast<std::int64_t>(std::floor(p.y / cell)),
+                          static_cast<std::int64_t>(std::floor(p.z / cell)));
+}
+
+}  // namespace
+
+double squared_distance_to_triangle(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
+  const Vec3 n = cross(b - a, c - a);
+  const double n2 = dot(n, n);
+  // Inside the triangle's prism the distance is to its plane; elsewhere to its nearest edge.
+  if (n2 > 0 && dot(cross(b - a, p - a), n) >= 0 && dot(cross(c - b, p - b), n) >= 0 &&
+      dot(cross(a - c, p - c), n) >= 0) {
+    const double h = dot(p - a, n);
+    return h * h / n2;
+  }
+  return std::min({squared_distance_to_segment(p, a, b), squared_distance_to_segment(p, b, c),
+                   squared_distance_to_segment(p, c, a)});
+}
+
+InputProximity::InputProximity(std::vector<Vec3> vertices,
+                               const std::vector<std::array<std::int32_t, 3>>& triangles,
+                               double radius)
+    : vertices_(std::move(vertices)),
+      triangles_(triangles),
+      points_(radius),
+      radius_(radius),
+      cell_(radius * (1 + 0.5 / std::sqrt(3.0))) {
+  if (triangles_.empty()) {
+    for (std::size_t i = 0; i < vertices_.size(); ++i)
+      points_.add(vertices_[i], static_cast<int>(i));
+    return;
+  }
+  const double spacing = 0.5 * radius;
+  std::vector<std::int64_t> keys;
+  for (std::size_t t = 0; t < triangles_.size(); ++t) {
+    const Vec3 a = vertices_[triangles_[t][0]], b = vertices_[triangles_[t][1]],
+               c = vertices_[triangles_[t][2]];
+    const double longest = std::max({norm(b - a), norm(c - b), norm(a - c)});
+    const int m = std::max(1, static_cast<int>(std::ceil(longest / spacing)));
+    keys.clear();
+    for (int i = 0; i <= m; ++i)
+      for (int j = 0; i + j <= m; ++j)
+        keys.push_back(cell_key(a + (double(i) / m) * (b - a) + (double(j) / m) * (c - a), cell_));
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    for (std::int64_t k : keys) cells_[k].push_back(static_cast<std::int32_t>(t));
+  }
+}
+
+bool InputProximity::near(Vec3 p) const {
+  if (triangles_.empty()) {
+    bool found = false;
+    points_.for_each_within(p, radius_, [&](int, Vec3) { found = true; });
+    return found;
+  }
+  const double r2 = radius_ * radius_;
+  auto near_in = [&](std::int64_t i, std::int64_t j, std::int64_t k) {
+    const auto it = cells_.find(spatial_hash_key(i, j, k));
+    if (it == cells_.end()) return false;
+    for (std::int32_t t : it->second) {
+      const std::array<std::int32_t, 3>& f = triangles_[t];
+      if (squared_distance_to_triangle(p, vertices_[f[0]], vertices_[f[1]], vertices_[f[2]]) < r2)
+        return true;
+    }
+    return false;
+  };
+  const auto ci = static_cast<std::int64_t>(std::floor(p.x / cell_)),
+             cj = static_cast<std::int64_t>(std::floor(p.y / cell_)),
+             ck = static_cast<std::int64_t>(std::floor(p.z / cell_));
+  // p's own cell first: a point on the surface nearly always finds its triangle there.
+  if (near_in(ci, cj, ck)) return true;
+  for (std::int64_t i = ci - 1; i <= ci + 1; ++i)
+    for (std::int64_t j = cj - 1; j <= cj + 1; ++j)
+      for (std::int64_t k = ck - 1; k <= ck + 1; ++k)
+        if ((i != ci || j != cj || k != ck) && near_in(i, j, k)) return true;
+  return false;
+}
+
+long long drop_pieces_off_input(std::vector<Vec3>& vertices,
+                                std::vector<std::array<int, 3>>& triangles,
+                                const InputProximity& input) {
+  // Union-find over the vertices, joined by the triangles' edges.
+  std::vector<int> parent(vertices.size());
+  for (std::size_t v = 0; v < parent.size(); ++v) parent[v] = static_cast<int>(v);
+  auto root = [&](int v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (const std::array<int, 3>& t : triangles)
+    for (int k = 1; k < 3; ++k) parent[root(t[k])] = root(t[0]);
+  std::vector<char> near(vertices.size(), 0);
+  for (std::size_t v = 0; v < vertices.size(); ++v)
+    if (!near[root(static_cast<int>(v))] && input.near(vertices[v]))
+      near[root(static_cast<int>(v))] = 1;
+  const std::size_t before = triangles.size();
+  std::erase_if(triangles, [&](const std::array<int, 3>& t) { return !near[root(t[0])]; });
+  // Renumber the vertices the kept triangles use.
+  std::vector<int> index(vertices.size(), -1);
+  std::vector<Vec3> kept;
+  for (std::array<int, 3>& t : triangles)
+    for (int& v : t) {
+      if (index[v] < 0) {
+        index[v] = static_cast<int>(kept.size());
+        kept.push_back(vertices[v]);
+      }
+      v = index[v];
+    }
+  vertices = std::move(kept);
+  return static_cast<long long>(before - triangles.size());
+}
+
+}  // namespace ridges
