@@ -10,6 +10,7 @@
 
 #include "ridges/extract/confidence.hpp"
 #include "ridges/extract/input_proximity.hpp"
+#include "ridges/rigid_motion.hpp"
 #include "ridges/run/extraction_run.hpp"
 
 using namespace ridges;
@@ -106,6 +107,24 @@ TEST(InputProximity, NearIsWhatCheckingEveryTriangleSays) {
   EXPECT_GT(near, 200);  // both answers are asked for
   EXPECT_LT(near, 3800);
 
+  // Points just within the radius of a triangle, in every direction from its corners, edges and
+  // inside: the cells must reach them. (Loose: filing at 12 times the spacing misses some of
+  // these, at 6 times none; the bound is argued in input_proximity.hpp.)
+  std::uniform_real_distribution<double> u(0, 1);
+  int missed = 0;
+  for (int q = 0; q < 20000; ++q) {
+    const auto& f = triangles[q % triangles.size()];
+    const Vec3 a = vertices[f[0]], b = vertices[f[1]], c = vertices[f[2]];
+    double s = u(rng), t = u(rng);
+    if (s + t > 1) s = 1 - s, t = 1 - t;
+    if (q % 3 == 0) t = 0;      // on an edge
+    if (q % 9 == 0) s = t = 0;  // at a corner
+    Vec3 d = random_point(rng, -1, 1);
+    const Vec3 p = a + s * (b - a) + t * (c - a) + (0.999 * radius / norm(d)) * d;
+    missed += !input.near(p);
+  }
+  EXPECT_EQ(missed, 0);
+
   // A cloud: its points are the input.
   std::vector<Vec3> points;
   for (int i = 0; i < 500; ++i) points.push_back(random_point(rng, -2, 2));
@@ -158,8 +177,22 @@ TEST(InputProximity, OffTheInputConfidenceIsZero) {
 }
 
 TEST(InputProximity, AFittedCylindersOwnSheetsPastItsRimsAreNotShown) {
+  // Turned and moved, so that the field's frame is not the world's; results are turned back.
+  RigidMotion motion;
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  const double R[3][3] = {{c, -s, 0}, {s * 0.6, c * 0.6, -0.8}, {s * 0.8, c * 0.8, 0.6}};
+  std::copy(&R[0][0], &R[0][0] + 9, &motion.R[0][0]);
+  motion.t = {3, -2, 5};
+  TriangleMesh mesh = cylinder_mesh();
+  for (std::size_t v = 0; v < mesh.xyz.size(); v += 3) {
+    const Vec3 p = motion.apply({mesh.xyz[v], mesh.xyz[v + 1], mesh.xyz[v + 2]});
+    mesh.xyz[v] = float(p.x), mesh.xyz[v + 1] = float(p.y), mesh.xyz[v + 2] = float(p.z);
+  }
+  const auto cylinder_distance = [&](Vec3 p) {
+    return ::cylinder_distance(motion.apply_inverse(p));
+  };
   RunRequest request;
-  request.mesh = cylinder_mesh();
+  request.mesh = mesh;
   request.options.min_confidence = 0.5;  // the front ends' default
   request.surface_mesh = true;
   const RunResult shown = run_extraction(request);
@@ -174,7 +207,8 @@ TEST(InputProximity, AFittedCylindersOwnSheetsPastItsRimsAreNotShown) {
   for (Vec3 v : shown.surface->vertices) surface_far = std::max(surface_far, cylinder_distance(v));
   EXPECT_LT(surface_far, 0.05) << "a piece of the isosurface off the mesh";
 
-  // Everything kept: the sheets are there (0.26-0.39 off the mesh), at confidence 0.
+  // Everything kept: the sheets are there (ridge points up to 0.39 off this fan-capped mesh),
+  // at confidence 0.
   request.options.min_confidence = 0;
   request.surface_mesh = false;
   const RunResult all = run_extraction(request);

@@ -39,30 +39,55 @@ double squared_distance_to_triangle(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
 InputProximity::InputProximity(std::vector<Vec3> vertices,
                                const std::vector<std::array<std::int32_t, 3>>& triangles,
                                double radius)
-    : vertices_(std::move(vertices)),
-      triangles_(triangles),
-      points_(radius),
-      radius_(radius),
-      cell_(radius * (1 + 0.5 / std::sqrt(3.0))) {
+    : vertices_(std::move(vertices)), triangles_(triangles), points_(radius), radius_(radius) {
   if (triangles_.empty()) {
+    cell_ = radius;
     for (std::size_t i = 0; i < vertices_.size(); ++i)
       points_.add(vertices_[i], static_cast<int>(i));
     return;
   }
-  const double spacing = 0.5 * radius;
-  std::vector<std::int64_t> keys;
+  // Cells at least radius (1 + 1 / (2 sqrt 3)) wide, wider where the surface would need more
+  // than kMaxInputCells of them (a large plane against a small --scale); the spacing keeps every
+  // point of a triangle within cell - radius = spacing / sqrt 3 of a filed point.
+  double area = 0;
+  for (const std::array<std::int32_t, 3>& f : triangles_)
+    area += 0.5 * norm(cross(vertices_[f[1]] - vertices_[f[0]], vertices_[f[2]] - vertices_[f[0]]));
+  cell_ = std::max(radius * (1 + 0.5 / std::sqrt(3.0)), std::sqrt(area / kMaxInputCells));
+  const double spacing = std::sqrt(3.0) * (cell_ - radius);
+  // Each triangle is split at the midpoint of its longest edge until no edge is longer than the
+  // spacing (a sliver gives pieces along its length, not a square lattice), and filed under its
+  // pieces' corners' cells.
+  struct Piece {
+    Vec3 a, b, c;
+  };
+  std::vector<Piece> stack;
   for (std::size_t t = 0; t < triangles_.size(); ++t) {
-    const Vec3 a = vertices_[triangles_[t][0]], b = vertices_[triangles_[t][1]],
-               c = vertices_[triangles_[t][2]];
-    const double longest = std::max({norm(b - a), norm(c - b), norm(a - c)});
-    const int m = std::max(1, static_cast<int>(std::ceil(longest / spacing)));
-    keys.clear();
-    for (int i = 0; i <= m; ++i)
-      for (int j = 0; i + j <= m; ++j)
-        keys.push_back(cell_key(a + (double(i) / m) * (b - a) + (double(j) / m) * (c - a), cell_));
-    std::sort(keys.begin(), keys.end());
-    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-    for (std::int64_t k : keys) cells_[k].push_back(static_cast<std::int32_t>(t));
+    const auto id = static_cast<std::int32_t>(t);
+    auto file = [&](Vec3 p) {
+      std::vector<std::int32_t>& cell = cells_[cell_key(p, cell_)];
+      if (cell.empty() || cell.back() != id) cell.push_back(id);  // each triangle once a cell
+    };
+    stack.assign(
+        1, {vertices_[triangles_[t][0]], vertices_[triangles_[t][1]], vertices_[triangles_[t][2]]});
+    file(stack[0].a);
+    file(stack[0].b);
+    file(stack[0].c);
+    while (!stack.empty()) {
+      Piece q = stack.back();
+      stack.pop_back();
+      const double ab = dot(q.b - q.a, q.b - q.a), bc = dot(q.c - q.b, q.c - q.b),
+                   ca = dot(q.a - q.c, q.a - q.c);
+      if (!(std::max({ab, bc, ca}) > spacing * spacing)) continue;  // NaN-safe: no split
+      // Rotate so that a-b is the longest edge, then split it.
+      if (bc >= ab && bc >= ca)
+        q = {q.b, q.c, q.a};
+      else if (ca >= ab && ca >= bc)
+        q = {q.c, q.a, q.b};
+      const Vec3 m = 0.5 * (q.a + q.b);
+      file(m);
+      stack.push_back({q.a, m, q.c});
+      stack.push_back({m, q.b, q.c});
+    }
   }
 }
 

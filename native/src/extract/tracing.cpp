@@ -63,6 +63,8 @@ TracingResult trace_ridges(const Surface& s, const SeedSet& seeds,
         ++dropped[c];
         continue;
       }
+      // Rays of an umbilic off the input are traced all the same: at a corner the fit rounded,
+      // they lead onto the input (skipping them hid 0.3-0.4 % more of the fandisk's ridges).
       keep(tracer.trace(ray.jet, ray.direction, &umbilics.umbilics[ray.umbilic]));
     }
     for (const CriticalPointSeed& cp : seeds.critical_points) {

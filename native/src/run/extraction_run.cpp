@@ -99,10 +99,13 @@ RunResult run_extraction(const RunRequest& request, const RunControl& control) {
     run.surface =
         isosurface_mesh(source.surface, run.result.cells,
                         surface_mesh_spacing(*source.surface.field, run.result.surface_extent));
-    if (run.options.input)
-      drop_pieces_off_input(run.surface->vertices, run.surface->triangles, *run.options.input);
   }
   run.notices = source.notices;
+  if (run.surface && run.options.input)
+    if (const long long dropped = drop_pieces_off_input(run.surface->vertices,
+                                                        run.surface->triangles, *run.options.input))
+      run.notices.push_back("the surface mesh leaves out " + std::to_string(dropped) +
+                            " triangles of pieces farther from the input than its fit allows");
   run.notices.insert(run.notices.end(), run.result.stats.notes.begin(),
                      run.result.stats.notes.end());
   if (auto notice = to_world(run.result, run.surface ? &*run.surface : nullptr,

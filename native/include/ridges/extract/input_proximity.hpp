@@ -15,6 +15,9 @@
 
 namespace ridges {
 
+// At most about this many hash cells for a mesh (about 100 bytes each): cells grow beyond it.
+inline constexpr double kMaxInputCells = 1 << 20;
+
 class InputProximity {
  public:
   // Triangles index `vertices`; a cloud passes no triangles and its points are the input.
@@ -27,15 +30,16 @@ class InputProximity {
   double radius() const { return radius_; }
 
  private:
-  // Triangles are filed under the hash cells of a lattice on them (radius / 2 apart, so every
-  // point of a triangle is within radius / (2 sqrt 3) of a lattice point); cells are that much
-  // wider than the radius, so a triangle within the radius of p is filed in p's cell or in one
-  // of the 26 around it.
+  // Triangles are cut into pieces with edges at most a spacing long and filed under the hash
+  // cells of the pieces' corners: every point of a piece is within spacing / sqrt 3 of a corner.
+  // Cells are that much wider than the radius (spacing = radius / 2 unless kMaxInputCells widens
+  // them), so a triangle within the radius of p is filed in p's cell or in one of the 26 around
+  // it.
   std::vector<Vec3> vertices_;
   std::vector<std::array<std::int32_t, 3>> triangles_;
   std::unordered_map<std::int64_t, std::vector<std::int32_t>> cells_;
   PointGrid points_;  // a cloud's points
-  double radius_, cell_;
+  double radius_, cell_ = 0;
 };
 
 // Drops the connected pieces of a triangle mesh (the isosurface's, --surface-mesh) with no vertex
