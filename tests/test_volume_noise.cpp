@@ -2,6 +2,7 @@
 // white noise added to smooth volumes, Monte Carlo derivatives of a B-spline over pure noise,
 // and Gaussian smoothing that must keep polynomials and honour the voxel spacing.
 #include <gtest/gtest.h>
+#include <openvdb/openvdb.h>
 
 #include <algorithm>
 #include <cmath>
@@ -300,6 +301,39 @@ TEST(VolumeNoise, FogVdbMeasuresTheSameNoiseAsTheRawFile) {
     EXPECT_NEAR(a.value(), b.value(), 1e-5) << world.x << " " << world.y << " " << world.z;
     EXPECT_NEAR(norm(a.gradient()), norm(b.gradient()), 1e-4);
   }
+}
+
+// An integer VDB (a CT in Hounsfield units, converted by another tool) is data as a float one
+// is: its noise weighs its ridges (it had confidence 1, unmeasured, until session 21).
+TEST(VolumeNoise, IntegerVdbIsWeighedByItsNoiseToo) {
+  DenseGrid scan = ellipsoid_volume(0.15, 3e-4, 9);
+  // In units of 1e-4 (rounding adds 0.29 units of white noise to the scan's 3).
+  for (double& v : scan.values) v = std::round(v * 1e4);
+  const test::TempDir tmp;
+  SourceSpec raw_spec;
+  raw_spec.iso = 0;
+  test::write_raw_volume(scan, tmp.file("scan.raw"), raw_spec);
+  const LoadedSource raw = load_source(raw_spec);
+  ASSERT_GT(raw.noise, 0);
+
+  openvdb::initialize();
+  const auto background = static_cast<std::int32_t>(scan.values.front());  // a corner: outside
+  openvdb::Int32Grid::Ptr grid = openvdb::Int32Grid::create(background);
+  grid->setTransform(openvdb::math::Transform::createLinearTransform(scan.spacing.x));
+  grid->setName("density");
+  openvdb::Int32Grid::Accessor acc = grid->getAccessor();
+  std::size_t n = 0;
+  for (int k = 0; k < scan.size[2]; ++k)
+    for (int j = 0; j < scan.size[1]; ++j)
+      for (int i = 0; i < scan.size[0]; ++i)
+        acc.setValueOn(openvdb::Coord(i, j, k), static_cast<std::int32_t>(scan.values[n++]));
+  openvdb::io::File(tmp.file("scan.vdb")).write({grid});
+  SourceSpec spec;
+  spec.path = tmp.file("scan.vdb");
+  spec.iso = 0;
+  const LoadedSource vdb = load_source(spec);
+  EXPECT_NEAR(vdb.noise, raw.noise, 0.02 * raw.noise);
+  EXPECT_NEAR(vdb.slope_noise, raw.slope_noise, 0.02 * raw.slope_noise);
 }
 
 }  // namespace

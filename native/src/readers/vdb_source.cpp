@@ -138,7 +138,8 @@ LoadedSource load_vdb(const std::string& path, const SourceSpec& spec) {
     throw Error(path + ": cannot read grid '" + chosen->name + "' (" + e.what() + ")");
   }
   LoadedSource out;
-  Vec3 blur{0, 0, 0};  // what --scale smoothed the values by (vdb_grid_source)
+  Vec3 blur{0, 0, 0};                  // what --scale smoothed the values by (vdb_grid_source)
+  openvdb::DoubleGrid::Ptr converted;  // an integer grid's values as doubles
   const bool level_set = base->getGridClass() == openvdb::GRID_LEVEL_SET;
   double max_value = 0;
   bool any = false;
@@ -162,7 +163,6 @@ LoadedSource load_vdb(const std::string& path, const SourceSpec& spec) {
       throw Error(path + ": grid '" + chosen->name + "' has a background that is not finite");
     out = vdb_grid_source<openvdb::DoubleGrid>(d, spec.degree, spec.scale, &blur);
   } else {
-    openvdb::DoubleGrid::Ptr converted;
     if (auto i = openvdb::gridPtrCast<openvdb::Int32Grid>(base))
       converted = to_double(*i);
     else if (auto l = openvdb::gridPtrCast<openvdb::Int64Grid>(base))
@@ -190,6 +190,8 @@ LoadedSource load_vdb(const std::string& path, const SourceSpec& spec) {
       weigh_vdb_noise(*f, out, spec.degree, blur);
     else if (auto d = openvdb::gridPtrCast<openvdb::DoubleGrid>(base))
       weigh_vdb_noise(*d, out, spec.degree, blur);
+    else if (converted)  // integer grids (a CT's Hounsfield units) are data too
+      weigh_vdb_noise(*converted, out, spec.degree, blur);
   }
   return out;
 }
