@@ -377,6 +377,40 @@ class HostileInputTest(unittest.TestCase):
         self.assertRefused(["extract", path, "-o", os.path.join(self.tmp.name, "r.json")],
                            "not a number")
 
+    def test_vertices_that_are_not_finite_are_refused(self):
+        # Before: assimp's text parsers read "nan" as another number, and a tetrahedron with a
+        # vertex at (0, nan, 0) gave 83 ridges of some other shape.
+        faces = [(1, 3, 2), (1, 2, 4), (1, 4, 3), (2, 3, 4)]
+        for bad in ("nan", "inf", "-inf", "NaN"):
+            corners = [(0, 0, 0), (1, 0, 0), (0, bad, 0), (0, 0, 1)]
+            obj = "".join(f"v {x} {y} {z}\n" for x, y, z in corners)
+            obj += "".join(f"f {a} {b} {c}\n" for a, b, c in faces)
+            stl = "solid t\n" + "".join(
+                "facet normal 0 0 0\nouter loop\n" +
+                "".join("vertex {} {} {}\n".format(*corners[i - 1]) for i in f) +
+                "endloop\nendfacet\n" for f in faces) + "endsolid t\n"
+            ply = ("ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
+                   "property float y\nproperty float z\nelement face 4\n"
+                   "property list uchar int vertex_indices\nend_header\n" +
+                   "".join(f"{x} {y} {z}\n" for x, y, z in corners) +
+                   "".join(f"3 {a - 1} {b - 1} {c - 1}\n" for a, b, c in faces))
+            for name, text in (("t.obj", obj), ("t.stl", stl), ("t.ply", ply)):
+                path = self.write(name, text.encode())
+                self.assertRefused(["extract", path, "-o", os.path.join(self.tmp.name, "r.json")],
+                                   "finite number")
+        # The same shapes with finite numbers read, and so does a binary STL whose 80-byte
+        # header starts with "solid" (as some exporters write it).
+        import struct
+        corners = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]
+        binary = b"solid binary".ljust(80, b" ") + struct.pack("<I", len(faces)) + b"".join(
+            struct.pack("<12fH", 0, 0, 0, *[c for i in f for c in corners[i - 1]], 0)
+            for f in faces)
+        obj = "".join(f"v {x} {y} {z}\n" for x, y, z in corners) + "# a comment\n" + \
+            "".join(f"f {a} {b} {c}\n" for a, b, c in faces)
+        for name, data in (("b.stl", binary), ("b.obj", obj.encode())):
+            r = run("extract", self.write(name, data), "-o", os.path.join(self.tmp.name, "r.json"))
+            self.assertEqual(r.returncode, 0, name + ": " + r.stderr)
+
     def test_deeply_nested_polynomials_are_refused(self):
         # Before: the recursive parser overflowed the stack.
         for text in ("(" * 30000 + "x" + ")" * 30000, "-" * 60000 + "x"):

@@ -7,6 +7,7 @@
 #include <assimp/Importer.hpp>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -97,9 +98,43 @@ void check_ply(const std::string& path) {
     std::istringstream words(line);
     std::string word;
     while (words >> word) {
-      if (!number_token(word))
-        throw Error(path + ":" + std::to_string(number) + ": '" + word +
-                    "' is not a number in the PLY body");
+      const std::optional<double> v = number_token(word);
+      if (!v || !std::isfinite(*v))  // assimp would read "nan" as some other number
+        throw Error(path + ":" + std::to_string(number) + ": '" + word + "' is not a " +
+                    (v ? "finite " : "") + "number in the PLY body");
+    }
+  }
+}
+
+// assimp's text parsers read "nan" and "inf" as other numbers (a tetrahedron with the vertex
+// 'v 0 nan 0' became one with two vertices at the origin, silently), so the vertex lines of
+// OBJ and ASCII STL files are checked here first: every coordinate a finite number.
+void check_text_vertices(const std::string& path, bool stl) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open");
+  if (stl) {
+    // A binary STL (which may start with "solid" too) is 84 bytes plus 50 per triangle.
+    char head[84] = {};
+    in.read(head, sizeof head);
+    std::uint32_t count = 0;
+    std::memcpy(&count, head + 80, sizeof count);
+    if (in.gcount() < 5 || std::string(head, 5) != "solid" ||
+        std::filesystem::file_size(path) == 84 + 50 * std::uintmax_t{count})
+      return;
+    in.seekg(0);
+  }
+  const std::string key = stl ? "vertex" : "v";
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (auto hash = line.find('#'); !stl && hash != std::string::npos) line.erase(hash);
+    std::istringstream words(line);
+    std::string word;
+    if (!(words >> word) || word != key) continue;
+    while (words >> word) {
+      const std::optional<double> v = number_token(word);
+      if (!v || !std::isfinite(*v))
+        throw Error(path + ":" + std::to_string(number) + ": a vertex coordinate is not a " +
+                    "finite number: '" + word + "'");
     }
   }
 }
@@ -216,6 +251,8 @@ TriangleMesh read_mesh_file(const std::string& path) {
   if (!std::filesystem::exists(path)) throw Error(path + ": no such file");
   if (file_extension(path) == ".ply") check_ply(path);
   if (file_extension(path) == ".off") return read_off(path);
+  if (file_extension(path) == ".obj" || file_extension(path) == ".stl")
+    check_text_vertices(path, file_extension(path) == ".stl");
   Assimp::Importer importer;
   // Not post-processed: assimp's post-processing steps (and its validation step, which also
   // refuses vertex-only point clouds) abort or crash on the inconsistent data of truncated
