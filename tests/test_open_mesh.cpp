@@ -120,5 +120,28 @@ TEST(MeshFit, OpenMeshWoundBothWaysFallsBackToAShellAndSaysWhy) {
   EXPECT_TRUE(said);
 }
 
+// A flat sheet (Blender's Plane, a scan of one side) is wound consistently but encloses
+// nothing: it falls back to the shell too, and says so, not that its triangles are misoriented
+// (they were said to be, for Blender's plane: a new user's trial, session 21).
+TEST(MeshFit, AnOpenSheetSaysItEnclosesNothing) {
+  TriangleMesh mesh;
+  constexpr int n = 8;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i)
+      mesh.xyz.insert(mesh.xyz.end(), {float(i) / n, float(j) / n, 0.05f * float(i * j) / (n * n)});
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      mesh.faces.insert(mesh.faces.end(), {a, b, d, a, d, c});
+    }
+  const LoadedSource src = mesh_to_surface(mesh, SourceSpec{});
+  auto said = [&](const char* text) {
+    return std::any_of(src.notices.begin(), src.notices.end(),
+                       [&](const auto& s) { return s.find(text) != std::string::npos; });
+  };
+  EXPECT_TRUE(said("encloses nothing"));
+  EXPECT_FALSE(said("wound against"));
+}
+
 }  // namespace
 }  // namespace ridges

@@ -221,6 +221,24 @@ std::vector<std::array<std::int32_t, 3>> outward(
   return triangles;
 }
 
+// The share of the edges that two triangles share and both run the same way: neighbours wound
+// against each other. (A sheet that encloses nothing, a plane, is wound consistently and still
+// has no side near winding number 0 or 1: misoriented_share cannot tell the two apart.)
+double flipped_edge_share(const std::vector<std::array<std::int32_t, 3>>& triangles) {
+  std::map<std::pair<std::int32_t, std::int32_t>, int> directed;
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k) ++directed[{t[k], t[(k + 1) % 3]}];
+  long long shared = 0, flipped = 0;
+  for (const auto& [edge, count] : directed) {
+    if (edge.first > edge.second) {
+      const auto back = directed.find({edge.second, edge.first});
+      if (back != directed.end()) shared += std::min(count, back->second);
+    }
+    if (count > 1) flipped += count - 1;
+  }
+  return shared + flipped > 0 ? double(flipped) / double(shared + flipped) : 0.0;
+}
+
 // A consistently wound mesh has winding number 0 or 1 on either side of every triangle (other
 // values only near its holes); where neighbours disagree, parts cancel and values near 1/2 or
 // below 0 appear. The share of the area with a side farther than 1/4 from 0 and 1.
@@ -376,9 +394,16 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
     const double mixed = misoriented_share(*winding, vertices, triangles, m.median_edge, control);
     if (mixed > kMaxMisoriented) {
       MeshGrid shell = level_set_of(m, spec, control);
-      shell.notices.push_back(notice_number(100 * mixed) +
-                              " % of the open mesh's area has triangles wound against their "
-                              "neighbours: it has no inside (recalculate its normals)");
+      // Not a share: a mesh half of whose triangles are flipped disagrees only along the seam.
+      if (flipped_edge_share(triangles) == 0)
+        shell.notices.push_back(
+            "the open mesh encloses nothing (a sheet, such as a plane or a scan of one side: "
+            "its winding number is near 1/2 on both sides of " +
+            notice_number(100 * mixed) + " % of its area): it has no inside");
+      else
+        shell.notices.push_back(notice_number(100 * mixed) +
+                                " % of the open mesh's area has triangles wound against their "
+                                "neighbours: it has no inside (recalculate its normals)");
       LoadedSource out = level_set_source(std::move(shell), spec, SourceKind::Mesh);
       out.world_from_field = frame;
       return out;
