@@ -265,6 +265,12 @@ TEST(VolumeNoise, ScaledScansMeasureCorrelatedNoiseAtTheSmoothingsWidth) {
   }
 }
 
+// The same noise model, to 2 %: what a VDB of a scan and the scan's raw file measure.
+void expect_same_noise(const LoadedSource& vdb, const LoadedSource& raw) {
+  EXPECT_NEAR(vdb.noise, raw.noise, 0.02 * raw.noise);
+  EXPECT_NEAR(vdb.slope_noise, raw.slope_noise, 0.02 * raw.slope_noise);
+}
+
 // A fog VDB of the same scan (the add-on's way in) measures the same noise as the raw file.
 TEST(VolumeNoise, FogVdbMeasuresTheSameNoiseAsTheRawFile) {
   const DenseGrid noisy = ellipsoid_volume(0.15, 3e-4, 9);
@@ -278,8 +284,7 @@ TEST(VolumeNoise, FogVdbMeasuresTheSameNoiseAsTheRawFile) {
   spec.path = tmp.file("ellipsoid_scan.vdb");
   spec.iso = 0;
   const LoadedSource vdb = load_source(spec);
-  EXPECT_NEAR(vdb.noise, raw.noise, 0.02 * raw.noise);
-  EXPECT_NEAR(vdb.slope_noise, raw.slope_noise, 0.02 * raw.slope_noise);
+  expect_same_noise(vdb, raw);
   EXPECT_NEAR(vdb.feature_scale, raw.feature_scale, 1e-6 * raw.feature_scale);
   // --scale smooths a VDB volume as it does the raw file: the same field near the surface and
   // the same noise model (the blocks of the correlated-noise measure included).
@@ -290,8 +295,7 @@ TEST(VolumeNoise, FogVdbMeasuresTheSameNoiseAsTheRawFile) {
   raw_spec.scale = 1.5;
   test::write_raw_volume(noisy, tmp.file("ellipsoid_scan.raw"), raw_spec);
   const LoadedSource raw_scaled = load_source(raw_spec);
-  EXPECT_NEAR(vdb_scaled.slope_noise, raw_scaled.slope_noise, 0.02 * raw_scaled.slope_noise);
-  EXPECT_NEAR(vdb_scaled.noise, raw_scaled.noise, 0.02 * raw_scaled.noise);
+  expect_same_noise(vdb_scaled, raw_scaled);
   EXPECT_LT(raw_scaled.slope_noise, 0.5 * raw.slope_noise);  // smoothed: less noise
   for (const Vec3 world : {Vec3{3, 0, 0}, Vec3{0, -2, 0}, Vec3{0, 0, 1}, Vec3{1.5, 1.2, 0.5}}) {
     const FieldJet a =
@@ -331,9 +335,7 @@ TEST(VolumeNoise, IntegerVdbIsWeighedByItsNoiseToo) {
   SourceSpec spec;
   spec.path = tmp.file("scan.vdb");
   spec.iso = 0;
-  const LoadedSource vdb = load_source(spec);
-  EXPECT_NEAR(vdb.noise, raw.noise, 0.02 * raw.noise);
-  EXPECT_NEAR(vdb.slope_noise, raw.slope_noise, 0.02 * raw.slope_noise);
+  expect_same_noise(load_source(spec), raw);
 }
 
 }  // namespace

@@ -15,10 +15,10 @@ double squared_distance_to_segment(Vec3 p, Vec3 a, Vec3 b) {
   return dot(d, d);
 }
 
-std::int64_t cell_key(Vec3 p, double cell) {
-  return spatial_hash_key(static_cast<std::int64_t>(std::floor(p.x / cell)),
-                          static_cast<std::int64_t>(std::floor(p.y / cell)),
-                          static_cast<std::int64_t>(std::floor(p.z / cell)));
+std::array<std::int64_t, 3> cell_of(Vec3 p, double cell) {
+  return {static_cast<std::int64_t>(std::floor(p.x / cell)),
+          static_cast<std::int64_t>(std::floor(p.y / cell)),
+          static_cast<std::int64_t>(std::floor(p.z / cell))};
 }
 
 }  // namespace
@@ -64,7 +64,8 @@ InputProximity::InputProximity(std::vector<Vec3> vertices,
   for (std::size_t t = 0; t < triangles_.size(); ++t) {
     const auto id = static_cast<std::int32_t>(t);
     auto file = [&](Vec3 p) {
-      std::vector<std::int32_t>& cell = cells_[cell_key(p, cell_)];
+      const auto [i, j, k] = cell_of(p, cell_);
+      std::vector<std::int32_t>& cell = cells_[spatial_hash_key(i, j, k)];
       if (cell.empty() || cell.back() != id) cell.push_back(id);  // each triangle once a cell
     };
     stack.assign(
@@ -108,9 +109,7 @@ bool InputProximity::near(Vec3 p) const {
     }
     return false;
   };
-  const auto ci = static_cast<std::int64_t>(std::floor(p.x / cell_)),
-             cj = static_cast<std::int64_t>(std::floor(p.y / cell_)),
-             ck = static_cast<std::int64_t>(std::floor(p.z / cell_));
+  const auto [ci, cj, ck] = cell_of(p, cell_);
   // p's own cell first: a point on the surface nearly always finds its triangle there.
   if (near_in(ci, cj, ck)) return true;
   for (std::int64_t i = ci - 1; i <= ci + 1; ++i)

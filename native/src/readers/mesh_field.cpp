@@ -221,22 +221,16 @@ std::vector<std::array<std::int32_t, 3>> outward(
   return triangles;
 }
 
-// The share of the edges that two triangles share and both run the same way: neighbours wound
-// against each other. (A sheet that encloses nothing, a plane, is wound consistently and still
-// has no side near winding number 0 or 1: misoriented_share cannot tell the two apart.)
-double flipped_edge_share(const std::vector<std::array<std::int32_t, 3>>& triangles) {
-  std::map<std::pair<std::int32_t, std::int32_t>, int> directed;
+// True when no edge is run the same way by two triangles: no neighbours are wound against each
+// other. (A sheet that encloses nothing, a plane, is wound consistently and still has no side
+// near winding number 0 or 1: misoriented_share cannot tell the two apart.) Not a share: a mesh
+// half of whose triangles are flipped disagrees only along the seam.
+bool wound_consistently(const std::vector<std::array<std::int32_t, 3>>& triangles) {
+  std::set<std::pair<std::int32_t, std::int32_t>> directed;
   for (const auto& t : triangles)
-    for (int k = 0; k < 3; ++k) ++directed[{t[k], t[(k + 1) % 3]}];
-  long long shared = 0, flipped = 0;
-  for (const auto& [edge, count] : directed) {
-    if (edge.first > edge.second) {
-      const auto back = directed.find({edge.second, edge.first});
-      if (back != directed.end()) shared += std::min(count, back->second);
-    }
-    if (count > 1) flipped += count - 1;
-  }
-  return shared + flipped > 0 ? double(flipped) / double(shared + flipped) : 0.0;
+    for (int k = 0; k < 3; ++k)
+      if (!directed.insert({t[k], t[(k + 1) % 3]}).second) return false;
+  return true;
 }
 
 // A consistently wound mesh has winding number 0 or 1 on either side of every triangle (other
@@ -394,8 +388,7 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
     const double mixed = misoriented_share(*winding, vertices, triangles, m.median_edge, control);
     if (mixed > kMaxMisoriented) {
       MeshGrid shell = level_set_of(m, spec, control);
-      // Not a share: a mesh half of whose triangles are flipped disagrees only along the seam.
-      if (flipped_edge_share(triangles) == 0)
+      if (wound_consistently(triangles))
         shell.notices.push_back(
             "the open mesh encloses nothing (a sheet, such as a plane or a scan of one side: "
             "its winding number is near 1/2 on both sides of " +

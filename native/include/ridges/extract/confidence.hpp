@@ -49,7 +49,7 @@ struct ConfidenceModel {
   double feature_scale = 0;  // the scale its field was made for
   double slope_noise = 0;    // of |grad_S phi|; 0: sigma / (L / 2), the mesh model
   double spacing = 0;        // of the samples whose white noise it is (0: pass = 1)
-  std::shared_ptr<const InputProximity> input;  // where the input lies (null: everywhere)
+  std::shared_ptr<const InputProximity> input = nullptr;  // where the input lies (null: all)
   bool exact() const { return !(noise > 0 && feature_scale > 0); }
   double pass() const;  // the share of the noise a fit at feature_scale keeps
   // Uncertainty of third derivatives (phi, b) at this scale.

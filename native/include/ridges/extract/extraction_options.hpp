@@ -39,8 +39,9 @@ struct ExtractionOptions {
   // point spacing): a fit at a feature scale of many spacings averages it (confidence.hpp).
   // 0: all of it is kept.
   double sample_spacing = 0;
-  // Where the input lies, for fields fitted to it (LoadedSource::input): no seed or umbilic is
-  // taken farther from it. Null: the whole surface is the input's.
+  // Where the input lies, for fields fitted to it (LoadedSource::input): ridge points and
+  // umbilics farther from it have confidence 0 (confidence.hpp). Null: the whole surface is the
+  // input's.
   std::shared_ptr<const InputProximity> input;
   // Ridges and umbilics below this confidence (0..1) are dropped. 0 keeps everything.
   double min_confidence = 0;

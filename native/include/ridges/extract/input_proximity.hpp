@@ -1,8 +1,9 @@
 // Where the input lies, for fields fitted to it (meshes, point clouds). A fit can close a sheet
 // of its own where the input has none: Blender's default cylinder gets a thin ring past each
 // cap's rim, 0.36 to 0.44 of the feature scale off the mesh, with rings of max ridges and short
-// min ridges on it. The extraction takes no seed and no umbilic farther than `radius` from the
-// input, so nothing is traced on such a sheet; the surface itself is left as fitted.
+// min ridges on it. Ridge points and umbilics farther than `radius` from the input have
+// confidence 0 (confidence.hpp), so seeds there start no ridge by default and what lies there
+// is hidden; the surface itself is left as fitted.
 #pragma once
 
 #include <array>
