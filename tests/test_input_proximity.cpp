@@ -165,15 +165,21 @@ TEST(InputProximity, OffTheInputConfidenceIsZero) {
   ConfidenceModel model;
   model.noise = 0.01;
   model.feature_scale = 1;
-  model.input = std::make_shared<InputProximity>(std::vector<Vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}},
+  model.input = std::make_shared<InputProximity>(std::vector<Vec3>{{0, 0, 0}, {4, 0, 0}, {0, 4, 0}},
                                                  Triangles{{0, 1, 2}}, 0.25);
-  std::vector<Umbilic> umbilics(2);
-  umbilics[0].position = {0.2, 0.2, 0.1};
-  umbilics[1].position = {0.2, 0.2, 0.5};
+  // On the triangle; above it by twice the radius; on it but within the radius of its boundary
+  // (its edges: past them the fitted surface is the fit's own); just past its boundary.
+  std::vector<Umbilic> umbilics(4);
+  umbilics[0].position = {1, 1, 0.1};
+  umbilics[1].position = {1, 1, 0.5};
+  umbilics[2].position = {1, 0.2, 0};
+  umbilics[3].position = {1, -0.1, 0};
   for (Umbilic& u : umbilics) u.cubic = 10;
-  EXPECT_EQ(assess_umbilics(umbilics, model), 1);
+  EXPECT_EQ(assess_umbilics(umbilics, model), 3);
   EXPECT_GT(umbilics[0].confidence, 0.99);
   EXPECT_EQ(umbilics[1].confidence, 0);
+  EXPECT_EQ(umbilics[2].confidence, 0);
+  EXPECT_EQ(umbilics[3].confidence, 0);
 }
 
 TEST(InputProximity, AFittedCylindersOwnSheetsPastItsRimsAreNotShown) {

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "ridges/extract/extract_ridges.hpp"
+#include "ridges/extract/input_proximity.hpp"
 #include "ridges/fit/winding_number.hpp"
 #include "ridges/readers/mesh_files.hpp"
 #include "ridges/readers/mesh_source.hpp"
@@ -91,7 +92,7 @@ TEST(MeshFit, OpenMeshedEllipsoidGetsAnInsideAndItsRidges) {
     return n.find("winding number") != std::string::npos;
   });
   EXPECT_TRUE(said_open) << "the open mesh should be closed by its winding number";
-  ExtractionOptions o;  // the defaults the CLI uses (min_confidence 0.5)
+  ExtractionOptions o;  // min_confidence 0: nothing hidden
   ExtractionResult r = extract_ridges(src.surface, options_for_source(o, src));
   to_world(r, nullptr, src.world_from_field, std::nullopt);
   const test::EllipsoidMatch m = truth.match(r);
@@ -120,15 +121,15 @@ TEST(MeshFit, OpenMeshWoundBothWaysFallsBackToAShellAndSaysWhy) {
   EXPECT_TRUE(said);
 }
 
-// A flat sheet (Blender's Plane, a scan of one side) is wound consistently but encloses
-// nothing: it falls back to the shell too, and says so, not that its triangles are misoriented
-// (they were said to be, for Blender's plane: a new user's trial, session 21).
-TEST(MeshFit, AnOpenSheetSaysItEnclosesNothing) {
+// A flat sheet (Blender's Plane, Grid, a scan of one side) is wound consistently but encloses
+// nothing. It fell back to a shell around it, with 3,164 ridges on Blender's Plane and the notice
+// that its triangles were misoriented (a new user's trial, session 21). Its sides are now told
+// apart at its own winding-number level (0 on a plane), and a plane is flat: nothing to show.
+TEST(MeshFit, AFlatSheetIsFittedSaysItEnclosesNothingAndHasNoRidges) {
   TriangleMesh mesh;
   constexpr int n = 8;
   for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i)
-      mesh.xyz.insert(mesh.xyz.end(), {float(i) / n, float(j) / n, 0.05f * float(i * j) / (n * n)});
+    for (int i = 0; i <= n; ++i) mesh.xyz.insert(mesh.xyz.end(), {float(i) / n, float(j) / n, 0});
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
@@ -139,8 +140,54 @@ TEST(MeshFit, AnOpenSheetSaysItEnclosesNothing) {
     return std::any_of(src.notices.begin(), src.notices.end(),
                        [&](const auto& s) { return s.find(text) != std::string::npos; });
   };
+  EXPECT_TRUE(said("open sheet"));
   EXPECT_TRUE(said("encloses nothing"));
   EXPECT_FALSE(said("wound against"));
+  EXPECT_FALSE(said("shell"));
+  ASSERT_TRUE(src.input);
+  EXPECT_EQ(src.input->boundary_edges(), 4u * n);
+  ExtractionOptions o;  // min_confidence 0: nothing hidden
+  ExtractionResult r = extract_ridges(src.surface, options_for_source(o, src));
+  EXPECT_EQ(r.ridges.size(), 0u);
+  EXPECT_EQ(r.umbilics.size(), 0u);
+}
+
+// A piece of a surface with known ridges, open (a scan of one side): the meshed ellipsoid's end
+// beyond x = 1.2. The fit continues it past its rim, where its surface is not the mesh's; there,
+// and within the input's radius of the rim, ridges have confidence 0. Before, this cap fell back
+// to a shell (36 ridges with the sheet's level but no rim band: 20 spurious along the rim).
+TEST(MeshFit, AnOpenCapOfTheEllipsoidGetsItsClosedFormRidges) {
+  const test::EllipsoidRidges truth(3, 2, 1);
+  const TriangleMesh whole = test::meshed_ellipsoid(3, 2, 1, 100);
+  const std::vector<Vec3> v = vertices_of(whole);
+  TriangleMesh cap;
+  cap.xyz = whole.xyz;
+  for (const auto& t : triangles_of(whole))
+    if (v[t[0]].x > 1.2 && v[t[1]].x > 1.2 && v[t[2]].x > 1.2)
+      cap.faces.insert(cap.faces.end(), t.begin(), t.end());
+  const LoadedSource src = mesh_to_surface(cap, SourceSpec{});
+  EXPECT_TRUE(std::any_of(src.notices.begin(), src.notices.end(),
+                          [](const auto& n) { return n.find("open sheet") != std::string::npos; }));
+  ExtractionOptions o;
+  o.min_confidence = 0.5;  // the CLI's default
+  ExtractionResult r = extract_ridges(src.surface, options_for_source(o, src));
+  to_world(r, nullptr, src.world_from_field, std::nullopt);
+  // Away from the rim by half a feature scale, every closed-form ridge and umbilic is to be found.
+  const double inner = 1.2 + 0.5 * src.feature_scale;
+  const test::EllipsoidMatch m = truth.match(r, 0.005 * truth.diagonal(), 0.01 * truth.diagonal(),
+                                             [inner](Vec3 p) { return p.x > inner; });
+  std::printf(
+      "ellipsoid cap (x > 1.2): %zu ridges, on the truth max %.3f min %.3f, covered beyond x = "
+      "%.2f max %.3f min %.3f, umbilics %zu near %zu spurious\n",
+      m.ridges, m.length_on[0], m.length_on[1], inner, m.covered[0], m.covered[1], m.umbilics_near,
+      m.umbilics_spurious);
+  EXPECT_LE(m.ridges, 8u);  // measured 4: the z = 0 arc, two y = 0 arcs, the tip's min arc
+  EXPECT_GE(m.length_on[0], 0.95) << "max ridges";
+  EXPECT_GE(m.length_on[1], 0.95) << "min ridges";
+  EXPECT_GE(m.covered[0], 0.95) << "max ridges";
+  EXPECT_GE(m.covered[1], 0.95) << "min ridges";
+  EXPECT_EQ(m.umbilics_near, 2u);
+  EXPECT_EQ(m.umbilics_spurious, 0u);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <numbers>
 #include <vector>
 
@@ -58,8 +59,10 @@ class EllipsoidRidges {
   }
 
   // Result points in the ellipsoid's frame; `tolerance` and `umbilic_tolerance` as lengths.
-  EllipsoidMatch match(const ExtractionResult& r, double tolerance,
-                       double umbilic_tolerance) const {
+  // With `where`, only the closed-form ridges and umbilics where it holds are to be found (a
+  // piece of the ellipsoid).
+  EllipsoidMatch match(const ExtractionResult& r, double tolerance, double umbilic_tolerance,
+                       const std::function<bool(Vec3)>& where = {}) const {
     EllipsoidMatch m;
     m.ridges = r.ridges.size();
     double total[2] = {0, 0}, near[2] = {0, 0};
@@ -77,19 +80,23 @@ class EllipsoidRidges {
     }
     for (int k = 0; k < 2; ++k) {
       m.length_on[k] = total[k] > 0 ? near[k] / total[k] : 0;
-      std::size_t hit = 0;
+      std::size_t hit = 0, count = 0;
       for (const Vec3& q : curve_[k]) {
+        if (where && !where(q)) continue;
+        ++count;
         const bool near_one = segment_distance(q, found[k]) < tolerance;
         hit += near_one;
         if (!near_one && std::getenv("RIDGES_DEBUG_COVER"))
           std::fprintf(stderr, "uncovered %s (%.2f %.2f %.2f)\n", k ? "min" : "max", q.x, q.y, q.z);
       }
-      m.covered[k] = curve_[k].empty() ? 0 : static_cast<double>(hit) / curve_[k].size();
+      m.covered[k] = count == 0 ? 0 : static_cast<double>(hit) / count;
     }
     std::vector<Vec3> us;
     for (const Umbilic& u : r.umbilics) us.push_back(u.position);
-    for (const Vec3& u : umbilics()) m.worst_umbilic = std::max(m.worst_umbilic, distance(u, us));
-    const std::vector<Vec3> truth = umbilics();
+    std::vector<Vec3> truth;
+    for (const Vec3& u : umbilics())
+      if (!where || where(u)) truth.push_back(u);
+    for (const Vec3& u : truth) m.worst_umbilic = std::max(m.worst_umbilic, distance(u, us));
     for (const Vec3& u : us)
       (distance(u, truth) < umbilic_tolerance ? m.umbilics_near : m.umbilics_spurious)++;
     return m;

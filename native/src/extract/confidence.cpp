@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "ridges/extract/classification.hpp"
 #include "ridges/extract/input_proximity.hpp"
 
 namespace ridges {
@@ -35,7 +36,7 @@ double ConfidenceModel::point_confidence(double phi_slope, double separation, do
 }
 
 double ConfidenceModel::on_input(Vec3 p) const {
-  return !input || input->near(p) ? 1.0 : 0.0;
+  return !input || (input->near(p) && !input->near_boundary(p)) ? 1.0 : 0.0;
 }
 
 ConfidenceModel confidence_model(const ExtractionOptions& o) {
@@ -46,8 +47,97 @@ double confidence_of(double z) {
   return 1 - std::exp(-0.5 * z * z);
 }
 
-long long assess_ridges(std::vector<Ridge>& ridges, const ConfidenceModel& model) {
+namespace {
+
+// The points [first, last) of r as a ridge of their own, open; its ends at a cut are Boundary.
+Ridge piece_of(const Ridge& r, std::size_t first, std::size_t last) {
+  Ridge out;
+  out.curvature = r.curvature;
+  const auto copy = [&](const auto& from, auto& to) {
+    if (from.size() == r.points.size()) to.assign(from.begin() + first, from.begin() + last);
+  };
+  copy(r.points, out.points);
+  copy(r.point_class, out.point_class);
+  copy(r.k1, out.k1);
+  copy(r.k2, out.k2);
+  copy(r.residual, out.residual);
+  copy(r.P, out.P);
+  copy(r.phi_slope, out.phi_slope);
+  copy(r.point_confidence, out.point_confidence);
+  out.ends[0] = first == 0 && !r.closed ? r.ends[0] : EndReason::Boundary;
+  out.ends[1] = last == r.points.size() && !r.closed ? r.ends[1] : EndReason::Boundary;
+  return out;
+}
+
+// r cut where it passes between the input and surface that is not the input's (`on` per point),
+// so that the part on the input keeps its own confidence and is shown, the rest is not. A closed
+// ridge is opened at a cut first. Each piece keeps the points of one side.
+std::vector<Ridge> cut_at_input(Ridge r, const std::vector<char>& on) {
+  const std::size_t n = r.points.size();
+  if (std::all_of(on.begin(), on.end(), [&](char c) { return c == on[0]; })) return {std::move(r)};
+  std::vector<char> side = on;
+  if (r.closed) {
+    // Start at the first point after a change of side, and drop the repeated last point.
+    std::size_t start = 1;
+    while (start < n && on[start] == on[start - 1]) ++start;
+    const std::size_t m = n - 1;
+    Ridge turned = r;
+    std::vector<char> turned_on(m);
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t j = (start + i) % m;
+      turned_on[i] = on[j];
+      turned.points[i] = r.points[j];
+      const auto take = [&](auto& to, const auto& from) {
+        if (from.size() == n) to[i] = from[j];
+      };
+      take(turned.point_class, r.point_class);
+      take(turned.k1, r.k1);
+      take(turned.k2, r.k2);
+      take(turned.residual, r.residual);
+      take(turned.P, r.P);
+      take(turned.phi_slope, r.phi_slope);
+      take(turned.point_confidence, r.point_confidence);
+    }
+    const auto shorten = [m](auto& v) {
+      if (v.size() > m) v.resize(m);
+    };
+    shorten(turned.points);
+    shorten(turned.point_class);
+    shorten(turned.k1);
+    shorten(turned.k2);
+    shorten(turned.residual);
+    shorten(turned.P);
+    shorten(turned.phi_slope);
+    shorten(turned.point_confidence);
+    r = std::move(turned);
+    side = std::move(turned_on);
+  }
+  std::vector<Ridge> out;
+  std::size_t first = 0;
+  for (std::size_t i = 1; i <= side.size(); ++i)
+    if (i == side.size() || side[i] != side[first]) {
+      out.push_back(piece_of(r, first, i));
+      first = i;
+    }
+  return out;
+}
+
+// The length-weighted mean of the points' confidences.
+double mean_confidence(const Ridge& r) {
+  double sum = 0, length = 0;
+  for (std::size_t i = 0; i + 1 < r.points.size(); ++i) {
+    const double l = norm(r.points[i + 1] - r.points[i]);
+    sum += 0.5 * l * (r.point_confidence[i] + r.point_confidence[i + 1]);
+    length += l;
+  }
+  return length > 0 ? sum / length : r.point_confidence[0];
+}
+
+}  // namespace
+
+long long assess_ridges(std::vector<Ridge>& ridges, const ConfidenceModel& model, double diagonal) {
   const bool exact = model.exact();
+  std::vector<std::vector<Ridge>> pieces(ridges.size());
   std::vector<char> off(ridges.size(), 0);
   // Ridges in parallel: finding the input near every point is most of this stage.
   tbb::parallel_for(std::size_t{0}, ridges.size(), [&](std::size_t index) {
@@ -55,25 +145,30 @@ long long assess_ridges(std::vector<Ridge>& ridges, const ConfidenceModel& model
     const std::size_t n = r.points.size();
     r.confidence = 1;
     r.point_confidence.assign(n, 1.0);
-    if (n == 0 || (exact && !model.input)) return;
+    if (n == 0 || (exact && !model.input)) {
+      pieces[index].push_back(std::move(r));
+      return;
+    }
+    std::vector<char> on(n);
     // Umbilic points (slope 0) take their neighbour's value, as their class does.
     for (std::size_t i = 0; i < n; ++i) {
       std::size_t j = i;
       if (r.phi_slope[i] == 0 && n > 1) j = i + 1 < n ? i + 1 : i - 1;
       const double k = r.curvature == Curvature::Max ? r.k1[j] : r.k2[j];
-      const double on = model.on_input(r.points[i]);
-      if (on == 0) off[index] = 1;
+      on[i] = model.on_input(r.points[i]) > 0;
       r.point_confidence[i] =
-          on * (exact ? 1.0 : model.point_confidence(r.phi_slope[j], r.k1[j] - r.k2[j], k));
+          on[i] * (exact ? 1.0 : model.point_confidence(r.phi_slope[j], r.k1[j] - r.k2[j], k));
     }
-    double sum = 0, length = 0;
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-      const double l = norm(r.points[i + 1] - r.points[i]);
-      sum += 0.5 * l * (r.point_confidence[i] + r.point_confidence[i + 1]);
-      length += l;
-    }
-    r.confidence = length > 0 ? sum / length : r.point_confidence[0];
+    off[index] = std::find(on.begin(), on.end(), 0) != on.end();
+    pieces[index] = cut_at_input(std::move(r), on);
+    for (Ridge& piece : pieces[index]) piece.confidence = mean_confidence(piece);
   });
+  const std::size_t traced = ridges.size();
+  ridges.clear();
+  for (std::vector<Ridge>& p : pieces)
+    for (Ridge& r : p) ridges.push_back(std::move(r));
+  // The pieces' lengths, strengths and sharpnesses.
+  if (ridges.size() != traced) classify_ridges(ridges, diagonal);
   return std::count(off.begin(), off.end(), 1);
 }
 

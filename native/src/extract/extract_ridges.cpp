@@ -182,7 +182,7 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   timer.stage("classification");
 
   for (std::vector<Ridge>& ridges : traced.ridges)
-    stats.ridges_off_input += assess_ridges(ridges, model);
+    stats.ridges_off_input += assess_ridges(ridges, model, plan.diagonal);
   stats.umbilics_off_input = assess_umbilics(umbilics.umbilics, model);
   if (stats.ridges_off_input + stats.umbilics_off_input > 0) {
     char radius[32];
@@ -190,8 +190,10 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
     stats.notes.push_back(
         std::to_string(stats.ridges_off_input) + " ridges and " +
         std::to_string(stats.umbilics_off_input) + " umbilics are in part farther than " + radius +
-        " from the input, where the fitted surface is not the input's (a sheet of the fit's "
-        "own, or a rounded corner): confidence 0 there");
+        " from the input" +
+        (options.input->boundary_edges() > 0 ? " or nearer than that to its boundary" : "") +
+        ", where the fitted surface is not the input's (a sheet of the fit's own, a rounded "
+        "corner, past a hole's or a sheet's edge): confidence 0 there");
   }
   timer.stage("confidence");
 

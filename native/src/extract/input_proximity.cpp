@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace ridges {
 
@@ -60,14 +61,16 @@ InputProximity::InputProximity(std::vector<Vec3> vertices,
   struct Piece {
     Vec3 a, b, c;
   };
+  const auto file_in = [this](std::unordered_map<std::int64_t, std::vector<std::int32_t>>& cells,
+                              std::int32_t id, Vec3 p) {
+    const auto [i, j, k] = cell_of(p, cell_);
+    std::vector<std::int32_t>& cell = cells[spatial_hash_key(i, j, k)];
+    if (cell.empty() || cell.back() != id) cell.push_back(id);  // each one once a cell
+  };
   std::vector<Piece> stack;
   for (std::size_t t = 0; t < triangles_.size(); ++t) {
     const auto id = static_cast<std::int32_t>(t);
-    auto file = [&](Vec3 p) {
-      const auto [i, j, k] = cell_of(p, cell_);
-      std::vector<std::int32_t>& cell = cells_[spatial_hash_key(i, j, k)];
-      if (cell.empty() || cell.back() != id) cell.push_back(id);  // each triangle once a cell
-    };
+    auto file = [&](Vec3 p) { file_in(cells_, id, p); };
     stack.assign(
         1, {vertices_[triangles_[t][0]], vertices_[triangles_[t][1]], vertices_[triangles_[t][2]]});
     file(stack[0].a);
@@ -89,6 +92,19 @@ InputProximity::InputProximity(std::vector<Vec3> vertices,
       stack.push_back({q.a, m, q.c});
       stack.push_back({m, q.b, q.c});
     }
+  }
+  // The boundary: edges of one triangle, cut into pieces a spacing long, filed the same way.
+  std::map<std::pair<std::int32_t, std::int32_t>, int> uses;
+  for (const std::array<std::int32_t, 3>& f : triangles_)
+    for (int k = 0; k < 3; ++k) ++uses[std::minmax(f[k], f[(k + 1) % 3])];
+  for (const auto& [e, count] : uses) {
+    if (count != 1) continue;
+    const auto id = static_cast<std::int32_t>(edges_.size());
+    edges_.push_back({e.first, e.second});
+    const Vec3 a = vertices_[e.first], b = vertices_[e.second];
+    const double pieces = std::ceil(norm(b - a) / spacing);
+    const int n = pieces >= 1 && pieces < 1e6 ? static_cast<int>(pieces) : 1;
+    for (int i = 0; i <= n; ++i) file_in(edge_cells_, id, a + (double(i) / n) * (b - a));
   }
 }
 
@@ -116,6 +132,22 @@ bool InputProximity::near(Vec3 p) const {
     for (std::int64_t j = cj - 1; j <= cj + 1; ++j)
       for (std::int64_t k = ck - 1; k <= ck + 1; ++k)
         if ((i != ci || j != cj || k != ck) && near_in(i, j, k)) return true;
+  return false;
+}
+
+bool InputProximity::near_boundary(Vec3 p) const {
+  if (edges_.empty()) return false;
+  const double r2 = radius_ * radius_;
+  const auto [ci, cj, ck] = cell_of(p, cell_);
+  for (std::int64_t i = ci - 1; i <= ci + 1; ++i)
+    for (std::int64_t j = cj - 1; j <= cj + 1; ++j)
+      for (std::int64_t k = ck - 1; k <= ck + 1; ++k) {
+        const auto it = edge_cells_.find(spatial_hash_key(i, j, k));
+        if (it == edge_cells_.end()) continue;
+        for (std::int32_t e : it->second)
+          if (squared_distance_to_segment(p, vertices_[edges_[e][0]], vertices_[edges_[e][1]]) < r2)
+            return true;
+      }
   return false;
 }
 

@@ -16,10 +16,11 @@ namespace ridges {
 
 namespace {
 
-// Outside +1, inside -1 (winding number 1), and in between across the 1/2 level where the
-// winding number closes a hole: there it varies smoothly, and with it the field's start values.
-double side(double winding) {
-  return std::clamp(4 * (0.5 - winding), -1.0, 1.0);
+// Outside +1, inside -1 (winding number level + 1/2), and in between across the level where
+// the winding number closes a hole: there it varies smoothly, and with it the field's start
+// values.
+double side(double winding, double level) {
+  return std::clamp(4 * (level - winding), -1.0, 1.0);
 }
 
 // Node (i, j, k) of a grid of `size` nodes stored x fastest.
@@ -52,7 +53,7 @@ double trilinear(const std::vector<double>& values, const Index3& size, Vec3 u) 
 // coefficient elsewhere. That is safe: a coefficient off the band lies farther from the mesh
 // than the band's half width (degree + 3 knots), more than the diagonal of a coarse cell (about
 // 7 knots), so the cell's corners lie on its side of the mesh, where the number is smooth.
-void sign_by_winding(const WindingNumber& winding, FitGrid& grid, const RunControl& control) {
+void sign_by_winding(const WindingSign& winding, FitGrid& grid, const RunControl& control) {
   constexpr int kStride = 4;
   Index3 coarse;
   for (int a = 0; a < 3; ++a) coarse[a] = (grid.size[a] - 1) / kStride + 2;
@@ -65,7 +66,7 @@ void sign_by_winding(const WindingNumber& winding, FitGrid& grid, const RunContr
     for (int j = 0; j < coarse[1]; ++j)
       for (int i = 0; i < coarse[0]; ++i)
         w[node_index(coarse, i, j, k)] =
-            winding.at(position(kStride * i, kStride * j, kStride * k));
+            winding.number->at(position(kStride * i, kStride * j, kStride * k));
   });
   tbb::parallel_for(0, grid.size[2], [&](int k) {
     control.check();
@@ -74,9 +75,9 @@ void sign_by_winding(const WindingNumber& winding, FitGrid& grid, const RunContr
         const std::size_t at = node_index(grid.size, i, j, k);
         const double number =
             grid.free[at]
-                ? winding.at(position(i, j, k))
+                ? winding.number->at(position(i, j, k))
                 : trilinear(w, coarse, (1.0 / kStride) * Vec3{double(i), double(j), double(k)});
-        grid.values[at] = std::abs(grid.values[at]) * side(number);
+        grid.values[at] = std::abs(grid.values[at]) * side(number, winding.level);
       }
   });
 }
@@ -91,7 +92,7 @@ double start_value(const FitGrid& grid, Vec3 p) {
 
 FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSample> samples,
                           double feature_scale, int degree, const RunControl& control,
-                          const WindingNumber* winding,
+                          WindingSign winding,
                           std::function<bool(const SplineFitReport&)> give_up) {
   const double h = level_set.voxelSize()[0];
   const openvdb::CoordBBox active = level_set.evalActiveVoxelBoundingBox();
@@ -126,7 +127,7 @@ FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSa
       }
   });
   control.check();
-  if (winding) sign_by_winding(*winding, grid, control);
+  if (winding.number) sign_by_winding(winding, grid, control);
 
   // Normals up the start values' gradient (signed distances, signed by the winding number for
   // open meshes): a mesh's triangles may be wound inward or mixed.

@@ -24,15 +24,23 @@ struct FittedField {
   std::size_t samples = 0;
 };
 
+// How an open mesh's unsigned distance is signed: inside where its generalised winding number is
+// above `level` (1/2 for a mesh with holes, which that level closes; a sheet's own level, near 0
+// for a plane, where the level continues it past its boundary: mesh_field.cpp).
+struct WindingSign {
+  const WindingNumber* number = nullptr;  // null: the level set is signed already
+  double level = 0.5;
+};
+
 // `level_set`: signed distances (interior below 0) on a linear transform of uniform voxels whose
 // narrow band covers every sample by more than the degree. The samples' normals are turned to
-// point up the level set's gradient. With `winding` (open meshes), `level_set` is an unsigned
-// distance and the generalised winding number gives its sign, everywhere in the fit's box (also
+// point up the level set's gradient. With `winding.number` (open meshes), `level_set` is an
+// unsigned distance and the winding number gives its sign, everywhere in the fit's box (also
 // where it closes the holes), and so also for the normals. `give_up` as SplineFitOptions's (a
 // caller that retries finer stops a straying fit early). ridges::Cancelled through `control`.
 FittedField fit_level_set(const openvdb::FloatGrid& level_set, std::vector<FitSample> samples,
                           double feature_scale, int degree, const RunControl& control,
-                          const WindingNumber* winding = nullptr,
+                          WindingSign winding = {},
                           std::function<bool(const SplineFitReport&)> give_up = {});
 
 // A fit `fit_at(scales, control, give_up)` at `scales`, then, while it strays and the scale is

@@ -39,7 +39,7 @@ struct CheckedMesh {
   double area = 0, longest = 0, median_edge = 0;
   bool closed_manifold = true;
   std::size_t boundary_edges = 0;  // in one triangle only
-  std::size_t degenerate = 0, duplicates = 0;
+  std::size_t degenerate = 0, duplicates = 0, unused = 0;
 };
 
 template <typename Notices>
@@ -48,6 +48,9 @@ void add_repair_notices(const CheckedMesh& m, Notices& out) {
     out.notices.push_back(std::to_string(m.degenerate) + " degenerate triangles were ignored");
   if (m.duplicates)
     out.notices.push_back(std::to_string(m.duplicates) + " repeated triangles were ignored");
+  if (m.unused)
+    out.notices.push_back(std::to_string(m.unused) +
+                          " vertices that no triangle uses (loose ones) were ignored");
 }
 
 CheckedMesh check_mesh(const TriangleMesh& mesh, const RunControl& control) {
@@ -102,6 +105,33 @@ CheckedMesh check_mesh(const TriangleMesh& mesh, const RunControl& control) {
     }
   }
   if (out.triangles.empty()) throw Error("the mesh has only degenerate triangles");
+  // Loose vertices would count in the model's size, frame and bounds: they are dropped.
+  std::vector<std::int32_t> index(nv, -1);
+  for (const openvdb::Vec3I& t : out.triangles)
+    for (int k = 0; k < 3; ++k) index[t[k]] = 0;
+  std::vector<openvdb::Vec3s> used;
+  for (std::size_t v = 0; v < nv; ++v)
+    if (index[v] == 0) {
+      index[v] = static_cast<std::int32_t>(used.size());
+      used.push_back(out.points[v]);
+    }
+  if (used.size() < nv) {
+    out.unused = nv - used.size();
+    out.points = std::move(used);
+    for (openvdb::Vec3I& t : out.triangles)
+      t = openvdb::Vec3I(index[t[0]], index[t[1]], index[t[2]]);
+    std::map<std::pair<std::int32_t, std::int32_t>, int> renumbered;
+    for (const auto& [e, count] : edges)
+      renumbered[std::minmax(index[e.first], index[e.second])] = count;
+    edges = std::move(renumbered);
+    lo = {INFINITY, INFINITY, INFINITY};
+    hi = {-INFINITY, -INFINITY, -INFINITY};
+    for (const openvdb::Vec3s& p : out.points)
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], double(p[a]));
+        hi[a] = std::max(hi[a], double(p[a]));
+      }
+  }
   for (const auto& [e, count] : edges) {
     out.closed_manifold &= count == 2;
     out.boundary_edges += count == 1;
@@ -233,41 +263,70 @@ bool wound_consistently(const std::vector<std::array<std::int32_t, 3>>& triangle
   return true;
 }
 
-// A consistently wound mesh has winding number 0 or 1 on either side of every triangle (other
-// values only near its holes); where neighbours disagree, parts cancel and values near 1/2 or
-// below 0 appear. The share of the area with a side farther than 1/4 from 0 and 1.
-inline constexpr double kMaxMisoriented = 0.1;
-double misoriented_share(const WindingNumber& w, const std::vector<Vec3>& v,
-                         const std::vector<std::array<std::int32_t, 3>>& triangles,
-                         double median_edge, const RunControl& control) {
-  // Every stride-th triangle: about 4096 of them estimate the share to about 1 %.
+// Both sides of a sample of the triangles (about 4096 of them estimate a share to about 1 %):
+// the winding number a step off each centroid along its normal, and the triangle's area.
+struct SidedSamples {
+  std::vector<double> area, front, back;
+};
+SidedSamples sided_samples(const WindingNumber& w, const std::vector<Vec3>& v,
+                           const std::vector<std::array<std::int32_t, 3>>& triangles, double step,
+                           const RunControl& control) {
   const std::size_t stride = std::max<std::size_t>(1, triangles.size() / 4096);
   const std::size_t count = (triangles.size() + stride - 1) / stride;
-  std::vector<double> area(count), bad(count);
+  SidedSamples out{std::vector<double>(count), std::vector<double>(count),
+                   std::vector<double>(count)};
   tbb::parallel_for(std::size_t(0), count, [&](std::size_t i) {
     if (i % 1024 == 0) control.check();
-    const std::size_t f = i * stride;
-    const auto& t = triangles[f];
+    const auto& t = triangles[i * stride];
     const Vec3 n = cross(v[t[1]] - v[t[0]], v[t[2]] - v[t[0]]);
-    area[i] = 0.5 * norm(n);
+    out.area[i] = 0.5 * norm(n);
     const Vec3 c = (1.0 / 3) * (v[t[0]] + v[t[1]] + v[t[2]]);
-    const Vec3 step = (0.25 * median_edge / std::max(norm(n), 1e-300)) * n;
-    const auto off = [](double x) { return std::min(std::abs(x), std::abs(x - 1)) > 0.25; };
-    bad[i] = off(w.at(c - step)) || off(w.at(c + step)) ? area[i] : 0.0;
+    const Vec3 off = (step / std::max(norm(n), 1e-300)) * n;
+    out.front[i] = w.at(c + off);
+    out.back[i] = w.at(c - off);
   });
+  return out;
+}
+
+// A consistently wound mesh has winding number level - 1/2 and level + 1/2 on either side of
+// every triangle, level 1/2 for a closed mesh (0 and 1; other values only near its holes);
+// where neighbours disagree, parts cancel and values in between appear. The share of the area
+// with a side farther than 1/4 from both.
+inline constexpr double kMaxMisoriented = 0.1;
+inline constexpr double kSheetStep = 0.01;  // median edges
+double misoriented_share(const SidedSamples& s, double level) {
+  const auto off = [level](double x) {
+    return std::min(std::abs(x - (level - 0.5)), std::abs(x - (level + 0.5))) > 0.25;
+  };
   double total = 0, wrong = 0;
-  for (std::size_t i = 0; i < count; ++i) {
-    total += area[i];
-    wrong += bad[i];
+  for (std::size_t i = 0; i < s.area.size(); ++i) {
+    total += s.area[i];
+    wrong += off(s.front[i]) || off(s.back[i]) ? s.area[i] : 0.0;
   }
   return total > 0 ? wrong / total : 0.0;
+}
+
+// A sheet (a plane, a terrain, a scan of one side) encloses nothing: its winding number is
+// w - 1/2 and w + 1/2 on its two sides, with w from -1/2 to 1/2 along it (0 on a plane). The
+// area-weighted median of w: the level that tells its sides apart where one level can.
+double sheet_level(const SidedSamples& s) {
+  std::vector<std::pair<double, double>> mid(s.area.size());
+  double total = 0;
+  for (std::size_t i = 0; i < mid.size(); ++i) {
+    mid[i] = {0.5 * (s.front[i] + s.back[i]), s.area[i]};
+    total += s.area[i];
+  }
+  std::sort(mid.begin(), mid.end());
+  double below = 0;
+  for (const auto& [w, area] : mid)
+    if ((below += area) >= 0.5 * total) return w;
+  return 0.5;
 }
 
 FittedField fit_mesh(const CheckedMesh& m, const std::vector<Vec3>& vertices,
                      const std::vector<std::array<std::int32_t, 3>>& triangles,
                      const MeshScales& scales, const SourceSpec& spec, const RunControl& control,
-                     const WindingNumber* winding,
-                     std::function<bool(const SplineFitReport&)> give_up) {
+                     WindingSign winding, std::function<bool(const SplineFitReport&)> give_up) {
   const float half_width = static_cast<float>(spec.degree + 3);
   check_memory(narrow_band_bytes(m.area, scales.voxel, 2 * half_width),
                "mesh: at this feature scale the distance field", "use a larger --scale");
@@ -278,11 +337,11 @@ FittedField fit_mesh(const CheckedMesh& m, const std::vector<Vec3>& vertices,
     const openvdb::math::Transform::Ptr xform =
         openvdb::math::Transform::createLinearTransform(scales.voxel);
     // Open meshes: the unsigned distance, signed by the winding number in fit_level_set.
-    level_set = winding ? openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(
-                              stop, *xform, m.points, m.triangles, std::vector<openvdb::Vec4I>(),
-                              half_width)
-                        : openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(
-                              stop, *xform, m.points, m.triangles, half_width);
+    level_set = winding.number ? openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(
+                                     stop, *xform, m.points, m.triangles,
+                                     std::vector<openvdb::Vec4I>(), half_width)
+                               : openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(
+                                     stop, *xform, m.points, m.triangles, half_width);
   }
   control.check();
   MeshSamplingOptions sampling;
@@ -378,21 +437,45 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
                        static_cast<float>(vertices[v].z));
   }
 
-  // Open or non-manifold meshes get their inside from the generalised winding number; only one
+  // Open or non-manifold meshes get their inside from the generalised winding number: above 1/2
+  // where it closes holes, above a sheet's own level where the mesh encloses nothing. Only one
   // whose triangles disagree about which side is out falls back to a shell around it.
   std::optional<WindingNumber> winding;
+  WindingSign inside;
   std::string open_notice;
   if (!m.closed_manifold) {
     triangles = outward(vertices, std::move(triangles));  // inside: winding number +1, not -1
     winding.emplace(vertices, triangles);
-    const double mixed = misoriented_share(*winding, vertices, triangles, m.median_edge, control);
-    if (mixed > kMaxMisoriented) {
+    inside.number = &*winding;
+    const double mixed = misoriented_share(
+        sided_samples(*winding, vertices, triangles, 0.25 * m.median_edge, control), 0.5);
+    const bool consistent = wound_consistently(triangles);
+    double sheet = 0.5, sheet_mixed = 1;
+    if (mixed > kMaxMisoriented && consistent) {
+      // Just off the triangles: a step of a quarter edge off a plane of two triangles already
+      // sees a winding number 0.2 short of 1/2.
+      const SidedSamples sides =
+          sided_samples(*winding, vertices, triangles, kSheetStep * m.median_edge, control);
+      sheet = sheet_level(sides);
+      sheet_mixed = misoriented_share(sides, sheet);
+    }
+    if (mixed <= kMaxMisoriented) {
+      open_notice = "the mesh is open (" + std::to_string(m.boundary_edges) +
+                    " boundary edges) or not manifold: its holes are closed where its winding "
+                    "number is 1/2; ridges near them follow those caps";
+    } else if (sheet_mixed <= kMaxMisoriented) {
+      inside.level = sheet;
+      open_notice = "the mesh is an open sheet (" + std::to_string(m.boundary_edges) +
+                    " boundary edges; it encloses nothing): its sides are told apart by its "
+                    "winding number, and the surface the field continues past its boundary is "
+                    "not the mesh's (confidence 0)";
+    } else {
       MeshGrid shell = level_set_of(m, spec, control);
-      if (wound_consistently(triangles))
+      if (consistent)
         shell.notices.push_back(
-            "the open mesh encloses nothing (a sheet, such as a plane or a scan of one side: "
-            "its winding number is near 1/2 on both sides of " +
-            notice_number(100 * mixed) + " % of its area): it has no inside");
+            "the open mesh encloses nothing and bends too much for one side to be told from "
+            "the other (its winding number is off by more than 1/4 on " +
+            notice_number(100 * sheet_mixed) + " % of its area): it has no inside");
       else
         shell.notices.push_back(notice_number(100 * mixed) +
                                 " % of the open mesh's area has triangles wound against their "
@@ -401,11 +484,7 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
       out.world_from_field = frame;
       return out;
     }
-    open_notice = "the mesh is open (" + std::to_string(m.boundary_edges) +
-                  " boundary edges) or not manifold: its holes are closed where its winding "
-                  "number is 1/2; ridges near them follow those caps";
   }
-  const WindingNumber* inside = winding ? &*winding : nullptr;
   const MeshMeasures measures = measure_mesh(vertices, triangles);
   const double size = model_size(vertices);
   const double noise = mesh_noise(measures, size);

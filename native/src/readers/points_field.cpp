@@ -228,8 +228,8 @@ LoadedSource points_to_surface(const std::vector<Vec3>& pts, const SourceSpec& s
           open = true;
           return FittedField{};
         }
-        return fit_level_set(*solid, samples.samples, s.feature, spec.degree, part.part(0.3, 1),
-                             nullptr, std::move(give_up));
+        return fit_level_set(*solid, samples.samples, s.feature, spec.degree, part.part(0.3, 1), {},
+                             std::move(give_up));
       });
 
   if (open) {

@@ -59,7 +59,8 @@ struct ConfidenceModel {
   double phi_slope_noise(double k) const;
   // A ridge point's: that of |grad_S phi| times that of |k1 - k2|; 1 for an exact surface.
   double point_confidence(double phi_slope, double separation, double k) const;
-  // 0 where the surface is farther from the input than `input` allows, else 1.
+  // 0 where the surface is farther from the input than `input` allows, or nearer its boundary,
+  // else 1.
   double on_input(Vec3 p) const;
 };
 
@@ -69,9 +70,13 @@ ConfidenceModel confidence_model(const ExtractionOptions& options);
 double confidence_of(double z);
 
 // Fills Ridge::point_confidence and Ridge::confidence (the length-weighted mean); 1 for an
-// exact surface. Needs phi_slope per point (the tracer's). Returns how many ridges have points
-// off the input.
-long long assess_ridges(std::vector<Ridge>& ridges, const ConfidenceModel& model);
+// exact surface. Needs phi_slope per point (the tracer's). A ridge that passes between the input
+// and surface off it (ConfidenceModel::on_input) is cut there into pieces of one side each, with
+// ends EndReason::Boundary at the cuts and their own means and measures (classification.hpp,
+// `diagonal`): what lies on the input is shown whole, what lies off it has confidence 0.
+// Returns how many ridges had points off the input.
+long long assess_ridges(std::vector<Ridge>& ridges, const ConfidenceModel& model,
+                        double diagonal = 1);
 // Returns how many umbilics are off the input.
 long long assess_umbilics(std::vector<Umbilic>& umbilics, const ConfidenceModel& model);
 

@@ -3,7 +3,10 @@
 // cap's rim, 0.36 to 0.44 of the feature scale off the mesh, with rings of max ridges and short
 // min ridges on it. Ridge points and umbilics farther than `radius` from the input have
 // confidence 0 (confidence.hpp), so seeds there start no ridge by default and what lies there
-// is hidden; the surface itself is left as fitted.
+// is hidden; the surface itself is left as fitted. So have those within the radius of the input's
+// boundary (edges of one triangle): past a sheet's boundary, or a hole's, the field is the fit's
+// own, and near it the fit is held on one side only (a cap of an ellipsoid had spurious ridges
+// up to 0.2 feature scales inside its rim and as far past it).
 #pragma once
 
 #include <array>
@@ -28,6 +31,9 @@ class InputProximity {
 
   // True when some triangle (or point) of the input lies within the radius of p.
   bool near(Vec3 p) const;
+  // True when some boundary edge (of one triangle only) lies within the radius of p.
+  bool near_boundary(Vec3 p) const;
+  std::size_t boundary_edges() const { return edges_.size(); }
   double radius() const { return radius_; }
 
  private:
@@ -39,6 +45,8 @@ class InputProximity {
   std::vector<Vec3> vertices_;
   std::vector<std::array<std::int32_t, 3>> triangles_;
   std::unordered_map<std::int64_t, std::vector<std::int32_t>> cells_;
+  std::vector<std::array<std::int32_t, 2>> edges_;  // the boundary, filed as the triangles
+  std::unordered_map<std::int64_t, std::vector<std::int32_t>> edge_cells_;
   PointGrid points_;  // a cloud's points
   double radius_, cell_ = 0;
 };
