@@ -3,7 +3,8 @@ blender -b --factory-startup --python-exit-code 1 --python export_primitives.py 
 uv_sphere.obj (the default UV sphere), ico_sphere.obj (subdivisions 3), cube.obj (the default
 cube), cube_subsurf.obj (Subdivision Surface level 3 applied), suzanne.obj (open: 3 parts, holes at the
 eyes), low_uv_sphere.obj (8 segments, 6 rings), cone.obj (the default cone), cylinder.obj (the default
-cylinder), all triangulated,
+cylinder), plane.obj (the default plane: one quad, open), grid.obj (a 40 x 40 grid, open), all
+triangulated,
 object units."""
 import os
 import sys
@@ -49,6 +50,10 @@ def main():
     export("cone", out)
     bpy.ops.mesh.primitive_cylinder_add()
     export("cylinder", out)
+    bpy.ops.mesh.primitive_plane_add()
+    export("plane", out)
+    bpy.ops.mesh.primitive_grid_add(x_subdivisions=40, y_subdivisions=40, size=2)
+    export("grid", out)
 
 
 main()

@@ -106,7 +106,7 @@ def main():
                        check=True, capture_output=True, timeout=300)
         failures = []
         for name in ("uv_sphere", "ico_sphere", "low_uv_sphere", "cube", "cube_subsurf", "suzanne",
-                     "cone", "cylinder"):
+                     "cone", "cylinder", "plane", "grid"):
             out = os.path.join(tmp, name + ".json")
             run = subprocess.run([cli, "extract", os.path.join(tmp, name + ".obj"), "-o", out],
                                  capture_output=True, text=True, timeout=300)
@@ -131,6 +131,15 @@ def main():
                     failures.append(f"suzanne: fell back to a shell: {notes}")
                 if not 10 <= len(ridges) <= 1000:
                     failures.append(f"suzanne: {len(ridges)} ridges")
+            elif name in ("plane", "grid"):
+                # Open sheets: fitted, told apart at their own winding-number level; flat, so
+                # nothing to show (3,742 and 3,338 ridges on a shell around them until session 22).
+                notes = result["stats"]["notes"] + [n for n in run.stderr.splitlines()]
+                if ridges or result["umbilics"]:
+                    failures.append(f"{name}: {len(ridges)} ridges, {len(result['umbilics'])} "
+                                    "umbilics (a plane has none)")
+                if not any("open sheet" in n for n in notes) or any("shell" in n for n in notes):
+                    failures.append(f"{name}: not fitted as an open sheet: {notes}")
             elif name == "cone":
                 # Its base rim, one closed crest on the circle of radius 1 at y = -1 (the OBJ is
                 # y-up), and nothing else (106 ridges while the confidence took the capped noise).

@@ -122,6 +122,12 @@ std::vector<Ridge> cut_at_input(Ridge r, const std::vector<char>& on) {
   return out;
 }
 
+double polyline_length(const std::vector<Vec3>& points) {
+  double length = 0;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) length += norm(points[i + 1] - points[i]);
+  return length;
+}
+
 // The length-weighted mean of the points' confidences.
 double mean_confidence(const Ridge& r) {
   double sum = 0, length = 0;
@@ -161,7 +167,14 @@ long long assess_ridges(std::vector<Ridge>& ridges, const ConfidenceModel& model
     }
     off[index] = std::find(on.begin(), on.end(), 0) != on.end();
     pieces[index] = cut_at_input(std::move(r), on);
-    for (Ridge& piece : pieces[index]) piece.confidence = mean_confidence(piece);
+    const bool cut = pieces[index].size() > 1;
+    for (Ridge& piece : pieces[index]) {
+      piece.confidence = mean_confidence(piece);
+      // A stub left between cuts, shorter than the radius, lies where the input ends or the fit
+      // strays as much as the cut parts (Suzanne's eye sockets had a dozen).
+      if (cut && model.input && polyline_length(piece.points) < model.input->radius())
+        piece.confidence = 0;
+    }
   });
   const std::size_t traced = ridges.size();
   ridges.clear();
