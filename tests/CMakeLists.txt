@@ -21,7 +21,8 @@ add_executable(ridges_tests
   test_open_mesh.cpp
   test_mesh_frame.cpp
   test_rotation_invariance.cpp
-  test_input_proximity.cpp)
+  test_input_proximity.cpp
+  test_umbilic_isolation.cpp)
 # native/src for the private parts tested on their own (test_fit_kernel.cpp, test_fit_halving.cpp).
 target_include_directories(ridges_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/native/src)

@@ -192,7 +192,7 @@ long long assess_umbilics(std::vector<Umbilic>& umbilics, const ConfidenceModel&
   for (Umbilic& u : umbilics) {
     const double on = model.on_input(u.position);
     off_input += on == 0;
-    u.confidence = on * (exact ? 1.0 : confidence_of(u.cubic / sigma));
+    u.confidence = on * (exact ? 1.0 : confidence_of(u.cubic * u.isolation / sigma));
   }
   return off_input;
 }

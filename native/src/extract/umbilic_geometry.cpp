@@ -127,6 +127,17 @@ std::vector<UmbilicRay> umbilic_rays(const Surface& s, Vec3 position, double rad
   return out;
 }
 
+double umbilic_isolation(const std::array<double, 4>& b) {
+  // Near the umbilic the Hessian of the Monge height is k I plus the cubic's linear part; its
+  // traceless part (A, B), whose length is (k1 - k2) / 2, is J (x, y) with this J.
+  const double j00 = 0.5 * (b[0] - b[2]), j01 = 0.5 * (b[1] - b[3]), j10 = b[1], j11 = b[2];
+  const double det = j00 * j11 - j01 * j10;
+  const double sum = j00 * j00 + j01 * j01 + j10 * j10 + j11 * j11;  // s_max^2 + s_min^2
+  const double root = std::sqrt(std::max(0.0, sum * sum - 4 * det * det));
+  const double smax2 = 0.5 * (sum + root);
+  return smax2 > 0 ? std::abs(det) / smax2 : 0.0;  // s_min / s_max = |det| / s_max^2
+}
+
 Umbilic classify_umbilic(const Surface& s, Vec3 position, double radius) {
   Umbilic u;
   u.position = position;
@@ -157,6 +168,7 @@ Umbilic classify_umbilic(const Surface& s, Vec3 position, double radius) {
   const double index = turning / (2 * M_PI);
   const std::array<double, 4>& b = m0.b;
   u.cubic = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2] + b[3] * b[3]);
+  u.isolation = umbilic_isolation(b);
   const double delta = 4 * (b[0] * b[2] - b[1] * b[1]) * (b[1] * b[3] - b[2] * b[2]) -
                        (b[0] * b[3] - b[1] * b[2]) * (b[0] * b[3] - b[1] * b[2]);
   if (std::abs(index - 0.5) < 0.1) {

@@ -11,7 +11,9 @@
 // (where the ridge's own curvature k is large against 1 / L the noise bends with the surface:
 // with vertex jitter, phi1's slope spread over the quarter of the ellipsoid where k1 is largest,
 // up to 3 at the x tips, was 1.4 times the model without the term); an umbilic when its
-// cubic |b| exceeds sigma, z = |b| / sigma. The confidence is 1 - exp(-z^2 / 2): 0.39 at one
+// cubic |b| exceeds sigma in every direction, z = |b| iso / sigma (iso = Umbilic::isolation: on a
+// line of umbilics k1 - k2 does not grow along it, and noise or the knot grid breaks it into
+// beads, as on a fitted cylinder's rims). The confidence is 1 - exp(-z^2 / 2): 0.39 at one
 // sigma, 0.86 at two, 0.99 at three. Where k1 - k2 is within the curvature noise
 // pass noise (2 pi / L)^2 / 2 the principal directions, and with them phi, are noise too: a
 // ridge point's confidence is also that of z = |k1 - k2| / that noise, and the seed stage counts

@@ -44,6 +44,10 @@ struct Umbilic {
   int ridges = 0;    // 1 or 3 from the cubic's discriminant; 0 when degenerate
   double k = 0;      // the common curvature k1 = k2
   double cubic = 0;  // |(b0, b1, b2, b3)| there: how fast k1 - k2 grows around it
+  // How alike it grows in every direction: the smallest over the largest singular value of the
+  // map from the tangent plane to the traceless curvature (umbilic_geometry.hpp); 1 for a
+  // conformal one, 0 on a line of umbilics (the foot of a rounded rim of a surface of revolution).
+  double isolation = 1;
   double confidence = 1;
 };
 

@@ -2,6 +2,7 @@
 // The umbilic stage (umbilics.hpp) runs these over every candidate.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -16,6 +17,13 @@ namespace ridges {
 // converges (step below `tolerance`) within `max_travel` of the start.
 std::optional<Vec3> locate_umbilic(const Surface& s, Vec3 start, double max_travel,
                                    double tolerance);
+
+// How isolated an umbilic of Monge cubic b is: s_min / s_max of the Jacobian of D / 2 above,
+// J = [[b0 - b2, b1 - b3], [2 b1, 2 b2]] / 2, whose determinant's sign is the index's. 1 where
+// k1 - k2 grows alike in every direction (the ellipsoid's: 0.97), 0 where it does not grow
+// along a line of umbilics: a surface of revolution has one where its meridian's curvature
+// passes its parallel's (a fitted cylinder's rim: 0.004-0.02, and 32 beads strung along it).
+double umbilic_isolation(const std::array<double, 4>& b);
 
 // Index from the turning of t1 on a small loop of radius `radius`, the kind from the index and
 // the number of directions where the principal direction is radial, and the ridge count from
