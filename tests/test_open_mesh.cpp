@@ -150,6 +150,9 @@ TEST(MeshFit, AFlatSheetIsFittedSaysItEnclosesNothingAndHasNoRidges) {
   ExtractionResult r = extract_ridges(src.surface, options_for_source(o, src));
   EXPECT_EQ(r.ridges.size(), 0u);
   EXPECT_EQ(r.umbilics.size(), 0u);
+  // Its note says it is flat (it said every point lies on a max ridge).
+  EXPECT_TRUE(std::any_of(r.stats.notes.begin(), r.stats.notes.end(),
+                          [](const auto& note) { return note.find("flat") != std::string::npos; }));
 }
 
 // A piece of a surface with known ridges, open (a scan of one side): the meshed ellipsoid's end

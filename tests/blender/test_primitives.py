@@ -140,6 +140,8 @@ def main():
                                     "umbilics (a plane has none)")
                 if not any("open sheet" in n for n in notes) or any("shell" in n for n in notes):
                     failures.append(f"{name}: not fitted as an open sheet: {notes}")
+                if not any("flat" in n for n in result["stats"]["notes"]):
+                    failures.append(f"{name}: no note says it is flat: {notes}")
             elif name == "cone":
                 # Its base rim, one closed crest on the circle of radius 1 at y = -1 (the OBJ is
                 # y-up), and nothing else (106 ridges while the confidence took the capped noise).

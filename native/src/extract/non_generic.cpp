@@ -23,9 +23,13 @@ GenericityCheck check_genericity(const SeedSet& seeds, const bool wanted[2]) {
   for (int c = 0; c < 2; ++c)
     if (seeds.ridge_everywhere[c] > 0.5 * samples && !g.non_generic) {
       g.non_generic = true;
-      g.notes.push_back(std::string("non-generic surface: phi") + (c == 0 ? "1" : "2") +
-                        " = 0 on most of it (every point lies on a " + (c == 0 ? "max" : "min") +
-                        " ridge)");
+      // A plane's phi is 0 because its curvatures are: say that, not that it is all ridge.
+      if (seeds.flat_samples > 0.5 * samples)
+        g.notes.push_back("the surface is flat on most of it (a plane): it has no ridges there");
+      else
+        g.notes.push_back(std::string("non-generic surface: phi") + (c == 0 ? "1" : "2") +
+                          " = 0 on most of it (every point lies on a " + (c == 0 ? "max" : "min") +
+                          " ridge)");
     }
   for (int c = 0; c < 2; ++c)
     if (seeds.ridge_everywhere[c] > 0.5 * samples) g.trace[c] = false;
