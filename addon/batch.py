@@ -16,8 +16,9 @@ stray bits and the ridges on them are drawn but do not widen the framing), and t
 and distance are chosen so that this part's projection spans --fill of the frame.
 
 Up (--up auto): volumes and polynomials are z-up (NIfTI's RAS and NRRD's patient spaces put
-superior on +z; Blender's VDBs are z-up); STL files are z-up (3D printing's convention). Other
-meshes and point clouds (.obj .ply .off .xyz) have no convention: the axis of the longest side
+superior on +z; Blender's VDBs are z-up); STL files are z-up (3D printing's convention), OBJ
+files y-up (Blender's, Maya's and Houdini's exports; Max Planck and the armadillo are too). Other
+meshes and point clouds (.ply .off .xyz) have no convention: the axis of the longest side
 of the largest part's bounding box is up, since statues, busts and standing figures are taller
 than wide; sides within 10 % of the longest tie and y wins a tie, since such files are mostly
 y-up (this stands the moai, Max Planck, the armadillo, the bunny and the camel, whose body is
@@ -230,6 +231,8 @@ def up_axis(args, points):
         return "z", "volume"
     if name.endswith(".stl"):
         return "z", "STL"
+    if name.endswith(".obj"):
+        return "y", "OBJ"
     return longest_side_up(points), "longest side"
 
 

@@ -102,7 +102,8 @@ def fill_fractions(box, width, height):
 
 
 def write_ellipsoid_off(path, radii, rings=24, segments=48):
-    """A closed UV ellipsoid mesh with semi-axes `radii` (x, y, z), poles on z."""
+    """A closed UV ellipsoid mesh with semi-axes `radii` (x, y, z), poles on z (an OBJ file
+    where `path` ends in .obj)."""
     rx, ry, rz = radii
     vertices = [(0.0, 0.0, rz)]
     for i in range(1, rings):
@@ -124,6 +125,10 @@ def write_ellipsoid_off(path, radii, rings=24, segments=48):
                       (ring(i, j), ring(i + 1, j + 1), ring(i, j + 1))]
     faces += [(ring(rings - 1, j), south, ring(rings - 1, j + 1)) for j in range(segments)]
     with open(path, "w") as f:
+        if path.endswith(".obj"):
+            f.writelines(f"v {x:.6f} {y:.6f} {z:.6f}\n" for x, y, z in vertices)
+            f.writelines(f"f {a + 1} {b + 1} {c + 1}\n" for a, b, c in faces)
+            return
         f.write(f"OFF\n{len(vertices)} {len(faces)} 0\n")
         f.writelines(f"{x:.6f} {y:.6f} {z:.6f}\n" for x, y, z in vertices)
         f.writelines(f"3 {a} {b} {c}\n" for a, b, c in faces)
@@ -244,6 +249,17 @@ class FigureTest(unittest.TestCase):
         self.assertGreater(bottom - top, 1.4 * (right - left), "auto: not standing")
         left, top, right, bottom = alpha_box(lying)
         self.assertGreater(right - left, bottom - top, "--up z: not lying")
+
+    def test_up_auto_keeps_an_obj_y_up(self):
+        # OBJ files are y-up (Blender's, Maya's and Houdini's exports): Blender's Suzanne, wider
+        # (ears) than tall, lay on its side by the longest-side rule (a new user's trial).
+        with tempfile.TemporaryDirectory() as tmp:
+            mesh = os.path.join(tmp, "wide.obj")
+            write_ellipsoid_off(mesh, (1.5, 0.9, 0.6))  # longest along x, up y
+            wide, out = self.render(tmp, "auto", [mesh])
+            self.assertIn("up y (OBJ)", out)
+        left, top, right, bottom = alpha_box(wide)
+        self.assertGreater(right - left, 1.2 * (bottom - top), "auto: not wide as exported")
 
     def test_legend_shows_each_shown_type_in_its_colour(self):
         args = ELLIPSOID + ["--thickness", "0.006", "--types", "max-crest,min-crest,min-elliptic"]
