@@ -182,6 +182,69 @@ TEST(InputProximity, OffTheInputConfidenceIsZero) {
   EXPECT_EQ(umbilics[3].confidence, 0);
 }
 
+// A ridge of n points along `points`, with the per-point arrays assess_ridges reads.
+Ridge ridge_along(std::vector<Vec3> points, bool closed) {
+  Ridge r;
+  r.closed = closed;
+  const std::size_t n = points.size();
+  r.points = std::move(points);
+  r.k1.assign(n, 2.0);
+  r.k2.assign(n, 1.0);
+  r.P.assign(n, -1.0);
+  r.residual.assign(n, 0.0);
+  r.phi_slope.assign(n, 1.0);
+  r.point_class.assign(n, PointClass::Crest);
+  r.ends[0] = r.ends[1] = closed ? EndReason::Closed : EndReason::Limit;
+  return r;
+}
+
+// Ridges that pass between the input and the band along its boundary are cut there: each piece
+// keeps the points of one side, with ends "boundary" at the cuts, and its own confidence.
+TEST(InputProximity, RidgesAreCutWhereTheyLeaveTheInput) {
+  ConfidenceModel model;  // exact but for the input: confidence 1 on it, 0 off it
+  model.input = std::make_shared<InputProximity>(
+      std::vector<Vec3>{{0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {0, 4, 0}},
+      Triangles{{0, 1, 2}, {0, 2, 3}}, 0.25);
+  std::vector<Ridge> ridges;
+  // A closed circle half past the square's edge x = 4 (its first point repeated at the end).
+  std::vector<Vec3> circle;
+  constexpr int n = 200;
+  for (int i = 0; i <= n; ++i) {
+    const double t = 2 * std::numbers::pi * (i % n) / n + 0.1;
+    circle.push_back({4 + std::cos(t), 2 + std::sin(t), 0});
+  }
+  ridges.push_back(ridge_along(circle, true));
+  // An open ridge that dips 0.15 into the input from the band and leaves it again: a stub.
+  std::vector<Vec3> dip;
+  for (double x : {3.9, 3.85, 3.8, 3.74, 3.7, 3.65, 3.7, 3.74, 3.8, 3.85, 3.9})
+    dip.push_back({x, 2, 0});
+  ridges.push_back(ridge_along(dip, false));
+  EXPECT_EQ(assess_ridges(ridges, model, 10.0), 2);
+  ASSERT_EQ(ridges.size(), 5u);  // the circle in 2 pieces, the dip in 3
+  std::size_t circle_points = 0;
+  for (int p = 0; p < 2; ++p) {
+    const Ridge& r = ridges[p];
+    EXPECT_FALSE(r.closed);
+    EXPECT_EQ(r.ends[0], EndReason::Boundary);
+    EXPECT_EQ(r.ends[1], EndReason::Boundary);
+    circle_points += r.points.size();
+    const bool on = r.points[0].x < 3.75;
+    for (const Vec3& q : r.points) EXPECT_EQ(q.x < 3.75, on) << q.x;  // one side each
+    EXPECT_EQ(r.confidence, on ? 1.0 : 0.0);
+    EXPECT_GT(r.length, 0.5);  // measured again: each piece is about half the circle
+  }
+  EXPECT_EQ(circle_points, std::size_t{n});  // every point once, the repeated one dropped
+  // The dip: off, on (x <= 3.75: 0.18 long, under the radius), off.
+  EXPECT_EQ(ridges[2].ends[0], EndReason::Limit);
+  EXPECT_EQ(ridges[2].ends[1], EndReason::Boundary);
+  EXPECT_EQ(ridges[3].ends[0], EndReason::Boundary);
+  EXPECT_EQ(ridges[3].ends[1], EndReason::Boundary);
+  EXPECT_EQ(ridges[4].ends[1], EndReason::Limit);
+  EXPECT_LT(ridges[3].length, 0.25);
+  EXPECT_EQ(ridges[3].confidence, 0.0);  // on the input, but a stub between two cuts
+  EXPECT_EQ(ridges[2].confidence, 0.0);
+}
+
 TEST(InputProximity, AFittedCylindersOwnSheetsPastItsRimsAreNotShown) {
   // Turned and moved, so that the field's frame is not the world's; results are turned back.
   RigidMotion motion;

@@ -121,6 +121,22 @@ TEST(MeshFit, OpenMeshWoundBothWaysFallsBackToAShellAndSaysWhy) {
   EXPECT_TRUE(said);
 }
 
+// A vertex no triangle uses (Blender meshes may have loose ones) would count in the model's size
+// and frame, so in its feature scale: it is dropped, and a notice says so.
+TEST(MeshFit, LooseVerticesAreIgnored) {
+  const TriangleMesh mesh = test::meshed_ellipsoid(3, 2, 1, 40);
+  TriangleMesh loose = mesh;
+  loose.xyz.insert(loose.xyz.end(), {100.0f, -50.0f, 20.0f});
+  const LoadedSource a = mesh_to_surface(mesh, SourceSpec{}),
+                     b = mesh_to_surface(loose, SourceSpec{});
+  EXPECT_EQ(a.feature_scale, b.feature_scale);
+  EXPECT_EQ(a.noise, b.noise);
+  EXPECT_TRUE(std::any_of(b.notices.begin(), b.notices.end(),
+                          [](const auto& n) { return n.find("loose") != std::string::npos; }));
+  EXPECT_FALSE(std::any_of(a.notices.begin(), a.notices.end(),
+                           [](const auto& n) { return n.find("loose") != std::string::npos; }));
+}
+
 // A flat sheet (Blender's Plane, Grid, a scan of one side) is wound consistently but encloses
 // nothing. It fell back to a shell around it, with 3,164 ridges on Blender's Plane and the notice
 // that its triangles were misoriented (a new user's trial, session 21). Its sides are now told
@@ -191,6 +207,29 @@ TEST(MeshFit, AnOpenCapOfTheEllipsoidGetsItsClosedFormRidges) {
   EXPECT_GE(m.covered[1], 0.95) << "min ridges";
   EXPECT_EQ(m.umbilics_near, 2u);
   EXPECT_EQ(m.umbilics_spurious, 0u);
+  // Convex as its triangles face: k2 > 0 on every ridge point.
+  for (const Ridge& ridge : r.ridges)
+    for (double k : ridge.k2) EXPECT_GT(k, 0);
+
+  // The same cap wound the other way is the inside of a bowl: its outside is where the file's
+  // normals point, so it is concave, its curvatures are the negated ones and its max and min
+  // ridges trade places. (The sign was taken from the volume about the origin, which made every
+  // sheet convex.)
+  TriangleMesh bowl = cap;
+  for (std::size_t f = 0; f < bowl.faces.size(); f += 3)
+    std::swap(bowl.faces[f + 1], bowl.faces[f + 2]);
+  const LoadedSource inside = mesh_to_surface(bowl, SourceSpec{});
+  ExtractionResult rb = extract_ridges(inside.surface, options_for_source(o, inside));
+  to_world(rb, nullptr, inside.world_from_field, std::nullopt);
+  std::size_t max_ridges[2] = {0, 0};
+  for (const Ridge& ridge : r.ridges) max_ridges[0] += ridge.curvature == Curvature::Max;
+  for (const Ridge& ridge : rb.ridges) {
+    max_ridges[1] += ridge.curvature == Curvature::Max;
+    for (double k : ridge.k1) EXPECT_LT(k, 0);
+  }
+  EXPECT_EQ(rb.ridges.size(), r.ridges.size());
+  EXPECT_EQ(max_ridges[1], r.ridges.size() - max_ridges[0]);
+  EXPECT_EQ(rb.umbilics.size(), 2u);
 }
 
 }  // namespace

@@ -119,7 +119,7 @@ TEST(UmbilicIsolation, CircleOfUmbilicsOnASurfaceOfRevolution) {
   const double sigma = model.third_derivative_noise();
   std::vector<Umbilic> umbilics(2);
   for (Umbilic& v : umbilics) v.cubic = 10 * sigma;
-  umbilics[0].isolation = 0.97;  // the ellipsoid's
+  umbilics[0].isolation = 0.97;  // the meshed ellipsoid's (its fit's)
   umbilics[1].isolation = found.isolation;
   assess_umbilics(umbilics, model);
   EXPECT_GT(umbilics[0].confidence, 0.99);

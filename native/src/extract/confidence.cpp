@@ -74,7 +74,11 @@ Ridge piece_of(const Ridge& r, std::size_t first, std::size_t last) {
 // ridge is opened at a cut first. Each piece keeps the points of one side.
 std::vector<Ridge> cut_at_input(Ridge r, const std::vector<char>& on) {
   const std::size_t n = r.points.size();
-  if (std::all_of(on.begin(), on.end(), [&](char c) { return c == on[0]; })) return {std::move(r)};
+  std::vector<Ridge> out;
+  if (std::all_of(on.begin(), on.end(), [&](char c) { return c == on[0]; })) {
+    out.push_back(std::move(r));
+    return out;
+  }
   std::vector<char> side = on;
   if (r.closed) {
     // Start at the first point after a change of side, and drop the repeated last point.
@@ -112,7 +116,6 @@ std::vector<Ridge> cut_at_input(Ridge r, const std::vector<char>& on) {
     r = std::move(turned);
     side = std::move(turned_on);
   }
-  std::vector<Ridge> out;
   std::size_t first = 0;
   for (std::size_t i = 1; i <= side.size(); ++i)
     if (i == side.size() || side[i] != side[first]) {
@@ -170,9 +173,10 @@ long long assess_ridges(std::vector<Ridge>& ridges, const ConfidenceModel& model
     const bool cut = pieces[index].size() > 1;
     for (Ridge& piece : pieces[index]) {
       piece.confidence = mean_confidence(piece);
-      // A stub left between cuts, shorter than the radius, lies where the input ends or the fit
-      // strays as much as the cut parts (Suzanne's eye sockets had a dozen).
-      if (cut && model.input && polyline_length(piece.points) < model.input->radius())
+      // A stub left between two cuts, shorter than the radius, lies where the input ends or
+      // the fit strays as much as the cut parts (Suzanne's eye sockets had a dozen).
+      if (cut && piece.ends[0] == EndReason::Boundary && piece.ends[1] == EndReason::Boundary &&
+          polyline_length(piece.points) < model.input->radius())
         piece.confidence = 0;
     }
   });

@@ -43,7 +43,8 @@ Json result_to_json(const ExtractionResult& result, const Json& source, const Js
                         {"kind", to_string(u.kind)},
                         {"ridges", u.ridges},
                         {"k", u.k},
-                        {"confidence", u.confidence}});
+                        {"confidence", u.confidence},
+                        {"isolation", u.isolation}});
   doc["umbilics"] = std::move(umbilics);
   const ExtractionStats& s = result.stats;
   Json stages = Json::object();

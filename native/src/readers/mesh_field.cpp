@@ -444,6 +444,7 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
   WindingSign inside;
   std::string open_notice;
   if (!m.closed_manifold) {
+    const std::vector<std::array<std::int32_t, 3>> as_wound = triangles;
     triangles = outward(vertices, std::move(triangles));  // inside: winding number +1, not -1
     winding.emplace(vertices, triangles);
     inside.number = &*winding;
@@ -464,6 +465,14 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
                     " boundary edges) or not manifold: its holes are closed where its winding "
                     "number is 1/2; ridges near them follow those caps";
     } else if (sheet_mixed <= kMaxMisoriented) {
+      // A sheet's volume about the origin means nothing: its outside is where its triangles'
+      // normals point, as the file has them (a scan of a bowl's inside is concave). Turning
+      // them back negates the winding number, and with it the level.
+      if (as_wound != triangles) {
+        triangles = as_wound;
+        winding.emplace(vertices, triangles);
+        sheet = -sheet;
+      }
       inside.level = sheet;
       open_notice = "the mesh is an open sheet (" + std::to_string(m.boundary_edges) +
                     " boundary edges; it encloses nothing): its sides are told apart by its "

@@ -20,7 +20,8 @@ std::optional<Vec3> locate_umbilic(const Surface& s, Vec3 start, double max_trav
 
 // How isolated an umbilic of Monge cubic b is: s_min / s_max of the Jacobian of D / 2 above,
 // J = [[b0 - b2, b1 - b3], [2 b1, 2 b2]] / 2, whose determinant's sign is the index's. 1 where
-// k1 - k2 grows alike in every direction (the ellipsoid's: 0.97), 0 where it does not grow
+// k1 - k2 grows alike in every direction (an ellipsoid's, exactly; 0.97 on a meshed one's fit),
+// 0 where it does not grow
 // along a line of umbilics: a surface of revolution has one where its meridian's curvature
 // passes its parallel's (a fitted cylinder's rim: 0.004-0.02, and 32 beads strung along it).
 double umbilic_isolation(const std::array<double, 4>& b);
