@@ -137,6 +137,28 @@ TEST(MeshFit, LooseVerticesAreIgnored) {
                            [](const auto& n) { return n.find("loose") != std::string::npos; }));
 }
 
+// A mesh through the C ABI comes as the program holds it: split at seams and hard edges (every
+// triangle its own corners here). Its vertices are welded as files' are, so it is closed, with the
+// field of the welded mesh.
+TEST(MeshFit, SplitVerticesAreWelded) {
+  const TriangleMesh mesh = test::meshed_ellipsoid(3, 2, 1, 40);
+  TriangleMesh split;
+  for (std::int32_t v : mesh.faces) {
+    split.xyz.insert(split.xyz.end(), mesh.xyz.begin() + 3 * v, mesh.xyz.begin() + 3 * v + 3);
+    split.faces.push_back(static_cast<std::int32_t>(split.faces.size()));
+  }
+  const LoadedSource a = mesh_to_surface(mesh, SourceSpec{}),
+                     b = mesh_to_surface(split, SourceSpec{});
+  // The same up to the order of sums: the welded vertices are numbered as the triangles use them.
+  EXPECT_NEAR(a.feature_scale, b.feature_scale, 1e-9 * a.feature_scale);
+  EXPECT_NEAR(a.noise, b.noise, 1e-9 * a.noise);
+  EXPECT_FALSE(std::any_of(b.notices.begin(), b.notices.end(), [](const auto& n) {
+    return n.find("open") != std::string::npos || n.find("loose") != std::string::npos;
+  }));
+  ASSERT_TRUE(b.input);
+  EXPECT_EQ(b.input->boundary_edges(), 0u);
+}
+
 // A flat sheet (Blender's Plane, Grid, a scan of one side) is wound consistently but encloses
 // nothing. It fell back to a shell around it, with 3,164 ridges on Blender's Plane and the notice
 // that its triangles were misoriented (a new user's trial, session 21). Its sides are now told

@@ -70,17 +70,33 @@ CheckedMesh check_mesh(const TriangleMesh& mesh, const RunControl& control) {
       hi[a] = std::max(hi[a], p[a]);
     }
   }
+  // Vertices at one position are one (the files' readers weld them; meshes through the C ABI
+  // come as the program had them, split at its seams and hard edges: a closed surface would read
+  // as open, and its seams as boundaries).
+  std::vector<std::int32_t> same(nv);
+  std::size_t welded = 0;
+  {
+    std::map<std::array<float, 3>, std::int32_t> first;
+    for (std::size_t v = 0; v < nv; ++v) {
+      const auto [it, added] = first.emplace(
+          std::array<float, 3>{mesh.xyz[3 * v], mesh.xyz[3 * v + 1], mesh.xyz[3 * v + 2]},
+          static_cast<std::int32_t>(v));
+      same[v] = it->second;
+      welded += !added;
+    }
+  }
   // Triangles: indices checked; degenerate ones (repeated vertex or zero area) dropped.
   out.triangles.reserve(nf);
   std::map<std::pair<std::int32_t, std::int32_t>, int> edges;
   std::set<std::array<std::int32_t, 3>> seen;
   for (std::size_t f = 0; f < nf; ++f) {
     if (f % 65536 == 0) control.check();
-    const std::int32_t* t = &mesh.faces[3 * f];
+    const std::int32_t* given = &mesh.faces[3 * f];
     for (int k = 0; k < 3; ++k)
-      if (t[k] < 0 || static_cast<std::size_t>(t[k]) >= nv)
-        throw Error("triangle " + std::to_string(f) + " refers to vertex " + std::to_string(t[k]) +
-                    ", but the mesh has " + std::to_string(nv));
+      if (given[k] < 0 || static_cast<std::size_t>(given[k]) >= nv)
+        throw Error("triangle " + std::to_string(f) + " refers to vertex " +
+                    std::to_string(given[k]) + ", but the mesh has " + std::to_string(nv));
+    const std::int32_t t[3] = {same[given[0]], same[given[1]], same[given[2]]};
     const openvdb::Vec3s e1 = out.points[t[1]] - out.points[t[0]],
                          e2 = out.points[t[2]] - out.points[t[0]];
     const double a = 0.5 * e1.cross(e2).length();
@@ -116,7 +132,7 @@ CheckedMesh check_mesh(const TriangleMesh& mesh, const RunControl& control) {
       used.push_back(out.points[v]);
     }
   if (used.size() < nv) {
-    out.unused = nv - used.size();
+    out.unused = nv - used.size() - welded;
     out.points = std::move(used);
     for (openvdb::Vec3I& t : out.triangles)
       t = openvdb::Vec3I(index[t[0]], index[t[1]], index[t[2]]);
