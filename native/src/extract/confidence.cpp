@@ -49,21 +49,29 @@ double confidence_of(double z) {
 
 namespace {
 
+// Calls f on each of Ridge's per-point members (a pointer to it), points first.
+template <typename F>
+void for_each_point_array(F&& f) {
+  f(&Ridge::points);
+  f(&Ridge::point_class);
+  f(&Ridge::k1);
+  f(&Ridge::k2);
+  f(&Ridge::residual);
+  f(&Ridge::P);
+  f(&Ridge::phi_slope);
+  f(&Ridge::point_confidence);
+}
+
 // The points [first, last) of r as a ridge of their own, open; its ends at a cut are Boundary.
+// Per-point arrays not as long as the points (not filled) stay empty.
 Ridge piece_of(const Ridge& r, std::size_t first, std::size_t last) {
   Ridge out;
   out.curvature = r.curvature;
-  const auto copy = [&](const auto& from, auto& to) {
-    if (from.size() == r.points.size()) to.assign(from.begin() + first, from.begin() + last);
-  };
-  copy(r.points, out.points);
-  copy(r.point_class, out.point_class);
-  copy(r.k1, out.k1);
-  copy(r.k2, out.k2);
-  copy(r.residual, out.residual);
-  copy(r.P, out.P);
-  copy(r.phi_slope, out.phi_slope);
-  copy(r.point_confidence, out.point_confidence);
+  for_each_point_array([&](auto member) {
+    const auto& from = r.*member;
+    if (from.size() == r.points.size())
+      (out.*member).assign(from.begin() + first, from.begin() + last);
+  });
   out.ends[0] = first == 0 && !r.closed ? r.ends[0] : EndReason::Boundary;
   out.ends[1] = last == r.points.size() && !r.closed ? r.ends[1] : EndReason::Boundary;
   return out;
@@ -72,53 +80,29 @@ Ridge piece_of(const Ridge& r, std::size_t first, std::size_t last) {
 // r cut where it passes between the input and surface that is not the input's (`on` per point),
 // so that the part on the input keeps its own confidence and is shown, the rest is not. A closed
 // ridge is opened at a cut first. Each piece keeps the points of one side.
-std::vector<Ridge> cut_at_input(Ridge r, const std::vector<char>& on) {
+std::vector<Ridge> cut_at_input(Ridge r, std::vector<char> on) {
   const std::size_t n = r.points.size();
   std::vector<Ridge> out;
   if (std::all_of(on.begin(), on.end(), [&](char c) { return c == on[0]; })) {
     out.push_back(std::move(r));
     return out;
   }
-  std::vector<char> side = on;
   if (r.closed) {
-    // Start at the first point after a change of side, and drop the repeated last point.
+    // Drop the repeated last point, and start at the first point after a change of side.
     std::size_t start = 1;
     while (start < n && on[start] == on[start - 1]) ++start;
-    const std::size_t m = n - 1;
-    Ridge turned = r;
-    std::vector<char> turned_on(m);
-    for (std::size_t i = 0; i < m; ++i) {
-      const std::size_t j = (start + i) % m;
-      turned_on[i] = on[j];
-      turned.points[i] = r.points[j];
-      const auto take = [&](auto& to, const auto& from) {
-        if (from.size() == n) to[i] = from[j];
-      };
-      take(turned.point_class, r.point_class);
-      take(turned.k1, r.k1);
-      take(turned.k2, r.k2);
-      take(turned.residual, r.residual);
-      take(turned.P, r.P);
-      take(turned.phi_slope, r.phi_slope);
-      take(turned.point_confidence, r.point_confidence);
-    }
-    const auto shorten = [m](auto& v) {
-      if (v.size() > m) v.resize(m);
+    const auto turn = [&](auto& v) {
+      v.pop_back();
+      std::rotate(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(start), v.end());
     };
-    shorten(turned.points);
-    shorten(turned.point_class);
-    shorten(turned.k1);
-    shorten(turned.k2);
-    shorten(turned.residual);
-    shorten(turned.P);
-    shorten(turned.phi_slope);
-    shorten(turned.point_confidence);
-    r = std::move(turned);
-    side = std::move(turned_on);
+    for_each_point_array([&](auto member) {
+      if ((r.*member).size() == n) turn(r.*member);
+    });
+    turn(on);
   }
   std::size_t first = 0;
-  for (std::size_t i = 1; i <= side.size(); ++i)
-    if (i == side.size() || side[i] != side[first]) {
+  for (std::size_t i = 1; i <= on.size(); ++i)
+    if (i == on.size() || on[i] != on[first]) {
       out.push_back(piece_of(r, first, i));
       first = i;
     }
@@ -169,7 +153,7 @@ long long assess_ridges(std::vector<Ridge>& ridges, const ConfidenceModel& model
           on[i] * (exact ? 1.0 : model.point_confidence(r.phi_slope[j], r.k1[j] - r.k2[j], k));
     }
     off[index] = std::find(on.begin(), on.end(), 0) != on.end();
-    pieces[index] = cut_at_input(std::move(r), on);
+    pieces[index] = cut_at_input(std::move(r), std::move(on));
     const bool cut = pieces[index].size() > 1;
     for (Ridge& piece : pieces[index]) {
       piece.confidence = mean_confidence(piece);

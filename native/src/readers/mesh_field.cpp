@@ -60,15 +60,10 @@ CheckedMesh check_mesh(const TriangleMesh& mesh, const RunControl& control) {
   if (nv == 0 || nf == 0) throw Error("the mesh is empty (no vertices or no triangles)");
   CheckedMesh out;
   out.points.resize(nv);
-  Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
   for (std::size_t v = 0; v < nv; ++v) {
     const Vec3 p{mesh.xyz[3 * v], mesh.xyz[3 * v + 1], mesh.xyz[3 * v + 2]};
     if (!is_finite(p)) throw Error("mesh vertex " + std::to_string(v) + " is not finite");
     out.points[v] = openvdb::Vec3s(mesh.xyz[3 * v], mesh.xyz[3 * v + 1], mesh.xyz[3 * v + 2]);
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], p[a]);
-      hi[a] = std::max(hi[a], p[a]);
-    }
   }
   // Vertices at one position are one (the files' readers weld them; meshes through the C ABI
   // come as the program had them, split at its seams and hard edges: a closed surface would read
@@ -87,7 +82,6 @@ CheckedMesh check_mesh(const TriangleMesh& mesh, const RunControl& control) {
   }
   // Triangles: indices checked; degenerate ones (repeated vertex or zero area) dropped.
   out.triangles.reserve(nf);
-  std::map<std::pair<std::int32_t, std::int32_t>, int> edges;
   std::set<std::array<std::int32_t, 3>> seen;
   for (std::size_t f = 0; f < nf; ++f) {
     if (f % 65536 == 0) control.check();
@@ -114,11 +108,6 @@ CheckedMesh check_mesh(const TriangleMesh& mesh, const RunControl& control) {
     }
     out.area += a;
     out.triangles.emplace_back(t[0], t[1], t[2]);
-    for (int k = 0; k < 3; ++k) {
-      std::int32_t a0 = t[k], b0 = t[(k + 1) % 3];
-      if (a0 > b0) std::swap(a0, b0);
-      ++edges[{a0, b0}];
-    }
   }
   if (out.triangles.empty()) throw Error("the mesh has only degenerate triangles");
   // Loose vertices would count in the model's size, frame and bounds: they are dropped.
@@ -136,18 +125,21 @@ CheckedMesh check_mesh(const TriangleMesh& mesh, const RunControl& control) {
     out.points = std::move(used);
     for (openvdb::Vec3I& t : out.triangles)
       t = openvdb::Vec3I(index[t[0]], index[t[1]], index[t[2]]);
-    std::map<std::pair<std::int32_t, std::int32_t>, int> renumbered;
-    for (const auto& [e, count] : edges)
-      renumbered[std::minmax(index[e.first], index[e.second])] = count;
-    edges = std::move(renumbered);
-    lo = {INFINITY, INFINITY, INFINITY};
-    hi = {-INFINITY, -INFINITY, -INFINITY};
-    for (const openvdb::Vec3s& p : out.points)
-      for (int a = 0; a < 3; ++a) {
-        lo[a] = std::min(lo[a], double(p[a]));
-        hi[a] = std::max(hi[a], double(p[a]));
-      }
   }
+  Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+  for (const openvdb::Vec3s& p : out.points)
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], double(p[a]));
+      hi[a] = std::max(hi[a], double(p[a]));
+    }
+  std::map<std::pair<std::int32_t, std::int32_t>, int> edges;
+  for (const openvdb::Vec3I& t : out.triangles)
+    for (int k = 0; k < 3; ++k) {
+      std::int32_t a0 = static_cast<std::int32_t>(t[k]),
+                   b0 = static_cast<std::int32_t>(t[(k + 1) % 3]);
+      if (a0 > b0) std::swap(a0, b0);
+      ++edges[{a0, b0}];
+    }
   for (const auto& [e, count] : edges) {
     out.closed_manifold &= count == 2;
     out.boundary_edges += count == 1;
