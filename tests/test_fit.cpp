@@ -221,6 +221,13 @@ TEST(MeshMeasures, NoiseSeesJitterNotCurvatureOrSampling) {
   }
   const MeshMeasures exact = measure_mesh(projected, t), noisy = measure_mesh(jittered, t);
   EXPECT_NEAR(exact.typical_curvature(), 1.0, 0.02);
+  // The umbrella's mean curvature (an open sheet's typical curvature) is the sphere's too, and
+  // the jitter hardly moves it (each height is averaged over its ring).
+  EXPECT_NEAR(exact.mean_curvature, 1.0, 0.05);
+  EXPECT_NEAR(noisy.mean_curvature, 1.0, 0.1);
+  MeshMeasures sheet = exact;
+  sheet.encloses = false;
+  EXPECT_EQ(sheet.typical_curvature(), exact.mean_curvature);
   EXPECT_LT(exact.noise, 2e-4) << "vertices on the sphere";
   EXPECT_NEAR(noisy.noise, 1e-3, 4e-4) << "white jitter of 1e-3";
 }

@@ -15,7 +15,10 @@
 #include "ridges/run/extraction_run.hpp"
 #include "ridges/run/placement.hpp"
 #include "support/ellipsoid_ridges.hpp"
+#include "support/geometry_support.hpp"
 #include "support/meshed_surfaces.hpp"
+#include "support/ridge_agreement.hpp"
+#include "support/turned_mesh.hpp"
 
 namespace ridges {
 namespace {
@@ -252,6 +255,73 @@ TEST(MeshFit, AnOpenCapOfTheEllipsoidGetsItsClosedFormRidges) {
   EXPECT_EQ(rb.ridges.size(), r.ridges.size());
   EXPECT_EQ(max_ridges[1], r.ridges.size() - max_ridges[0]);
   EXPECT_EQ(rb.umbilics.size(), 2u);
+}
+
+// A terrain: the height field z = h(x, y) of a polynomial, sampled on an n x n grid over
+// [-1.4, 1.4]^2 (vertices on the surface, flat triangles, as a DEM is meshed), against the
+// exact ridges of z - h = 0 (the polynomial path). A sheet encloses nothing, so its typical
+// curvature (what the noise's feature scale is measured against) comes from the umbrella, not
+// from area / volume: its volume about its centre is 0 here, and the scale was 3 edges, where
+// the facets' noise hid the true ridges (confidence 0.02-0.2) behind 36-123 spurious ones with
+// 2-16 % of their length on the truth.
+constexpr const char* kTerrain = "z-0.3*(2*x-4/3*x^3)*(1-1.125*y^2)";
+constexpr double kTerrainHalf = 1.4;
+
+TriangleMesh terrain_mesh(int n) {
+  TriangleMesh m;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = -kTerrainHalf + 2 * kTerrainHalf * i / (n - 1),
+                   y = -kTerrainHalf + 2 * kTerrainHalf * j / (n - 1);
+      const double z = 0.3 * (2 * x - 4.0 / 3 * x * x * x) * (1 - 1.125 * y * y);
+      m.xyz.insert(m.xyz.end(), {float(x), float(y), float(z)});
+    }
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const int a = j * n + i, b = a + 1, c = a + n, d = c + 1;
+      m.faces.insert(m.faces.end(), {a, b, d, a, d, c});  // normals up: the outside is above
+    }
+  return m;
+}
+
+TEST(MeshFit, ATerrainGetsTheRidgesOfItsPolynomial) {
+  const ExtractionResult exact = extract_ridges(test::polynomial_surface(
+      kTerrain, Box{{-kTerrainHalf, -kTerrainHalf, -1}, {kTerrainHalf, kTerrainHalf, 1}}));
+  ASSERT_GE(exact.ridges.size(), 10u);
+  for (int n : {60, 100}) {
+    RunRequest request;
+    request.options.min_confidence = 0.5;  // the CLI's default
+    const test::TurnedMeshTrial trial = test::turned_mesh_trial(terrain_mesh(n), request);
+    const ExtractionResult& r = trial.plain.result;
+    const double diagonal = 2 * std::sqrt(2.0) * kTerrainHalf,
+                 L = trial.plain.options.feature_scale;
+    // Within a feature of the rim the field holds the sheet from one side only (hidden there).
+    const double inner = kTerrainHalf - L;
+    const auto inside = [inner](Vec3 p) { return std::abs(p.x) < inner && std::abs(p.y) < inner; };
+    const test::RidgeAgreement a = test::agreement(r, exact, 0.005 * diagonal, inside);
+    std::size_t umbilics_near = 0;
+    for (const Umbilic& u : exact.umbilics) {
+      if (std::abs(u.k) < 1e-6) continue;  // the origin is flat: no umbilic to see in a mesh
+      for (const Umbilic& m : r.umbilics)
+        umbilics_near += norm(m.position - u.position) < 0.01 * diagonal;
+    }
+    std::printf(
+        "terrain %d x %d: L %.3f, %zu ridges (exact %zu); on the truth max %.3f min %.3f, "
+        "truth covered within %.2f: max %.3f min %.3f; umbilics %zu (%zu near); turned: max "
+        "%.3f %.3f min %.3f %.3f\n",
+        n, n, L, r.ridges.size(), exact.ridges.size(), a.share[0][0], a.share[1][0], inner,
+        a.share[0][1], a.share[1][1], r.umbilics.size(), umbilics_near, trial.agreement.share[0][0],
+        trial.agreement.share[0][1], trial.agreement.share[1][0], trial.agreement.share[1][1]);
+    EXPECT_LE(r.ridges.size(), 2 * exact.ridges.size());
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_GE(a.share[k][0], 0.95) << n << (k ? " min" : " max") << " ridges on the truth";
+      EXPECT_GE(a.share[k][1], 0.95) << n << (k ? " min" : " max") << " truth covered";
+      for (int d = 0; d < 2; ++d)
+        EXPECT_GE(trial.agreement.share[k][d], 0.9) << n << (k ? " min" : " max") << " turned";
+    }
+    EXPECT_EQ(r.umbilics.size(), 4u);
+    EXPECT_EQ(umbilics_near, 4u);
+  }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <functional>
 
 #include "ridges/extract/extraction_result.hpp"
 #include "ridges/extract/segment_index.hpp"
@@ -19,8 +20,10 @@ struct RidgeAgreement {
   double worst() const { return std::min({share[0][0], share[0][1], share[1][0], share[1][1]}); }
 };
 
+// Only the segments whose midpoints `where` accepts are measured (both ways).
 inline RidgeAgreement agreement(const ExtractionResult& a, const ExtractionResult& b,
-                                double tolerance) {
+                                double tolerance,
+                                const std::function<bool(Vec3)>& where = nullptr) {
   RidgeAgreement out;
   for (int k = 0; k < 2; ++k) {
     const Curvature curvature = k == 0 ? Curvature::Max : Curvature::Min;
@@ -36,10 +39,11 @@ inline RidgeAgreement agreement(const ExtractionResult& a, const ExtractionResul
       for (const Ridge& r : measured.ridges) {
         if (r.curvature != curvature) continue;
         for (std::size_t i = 0; i + 1 < r.points.size(); ++i) {
+          const Vec3 mid = 0.5 * (r.points[i] + r.points[i + 1]);
+          if (where && !where(mid)) continue;
           const double len = norm(r.points[i + 1] - r.points[i]);
           total += len;
-          if (index.distance(0.5 * (r.points[i] + r.points[i + 1]), tolerance) < tolerance)
-            near += len;
+          if (index.distance(mid, tolerance) < tolerance) near += len;
         }
       }
       out.length[k][d] = total;

@@ -451,6 +451,7 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
   std::optional<WindingNumber> winding;
   WindingSign inside;
   std::string open_notice;
+  bool sheet_path = false;
   if (!m.closed_manifold) {
     const std::vector<std::array<std::int32_t, 3>> as_wound = triangles;
     triangles = outward(vertices, std::move(triangles));  // inside: winding number +1, not -1
@@ -482,6 +483,7 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
         sheet = -sheet;
       }
       inside.level = sheet;
+      sheet_path = true;
       open_notice = "the mesh is an open sheet (" + std::to_string(m.boundary_edges) +
                     " boundary edges; it encloses nothing): its sides are told apart by its "
                     "winding number, and the surface the field continues past its boundary is "
@@ -502,7 +504,8 @@ LoadedSource mesh_to_surface(const TriangleMesh& mesh, const SourceSpec& spec,
       return out;
     }
   }
-  const MeshMeasures measures = measure_mesh(vertices, triangles);
+  MeshMeasures measures = measure_mesh(vertices, triangles);
+  measures.encloses = !sheet_path;
   const double size = model_size(vertices);
   const double noise = mesh_noise(measures, size);
 
