@@ -9,7 +9,8 @@ The ridges come from the add-on's operator; the picture shows the isosurface the
 quiet grey material, the ridges styled like the panel, umbilics as green markers. The result
 JSON is written next to the picture (OUT.json). Runs from a checkout (after the build) or from
 an installed add-on's folder; when the add-on is not enabled it is loaded from this folder.
-Any failure prints "ridges batch: error: ..." and exits non-zero.
+Any failure prints "ridges batch: error: ..." and exits non-zero; a surface without ridges (a
+sphere) is rendered, and the summary says why it has none.
 
 Framing: the camera looks from --view at the largest connected part of the isosurface (by area;
 stray bits and the ridges on them are drawn but do not widen the framing), and the lens shift
@@ -700,8 +701,9 @@ def run(argv):
     name = "polynomial" if args.polynomial else os.path.basename(args.input)
     collection = scene_result.source_collection(name)
     result = scene_result.result_of(collection) if collection is not None else None
-    if result is None or (result.ridge_count == 0 and len(result.umbilic_position) == 0):
-        raise BatchError("nothing extracted: the surface has no ridges and no umbilics")
+    if result is None:
+        raise BatchError("nothing extracted: no ridges, no umbilics and no surface")
+    empty = result.ridge_count == 0 and len(result.umbilic_position) == 0
     for obj in collection.objects:
         if obj.get(scene_result.TYPE_KEY) == "surface":
             obj.hide_render = obj.hide_viewport = args.no_surface
@@ -718,7 +720,7 @@ def run(argv):
     framing = Framing(cam, points, up, args, model_extent(result))
     paths = output_paths(args, out)
     legend, keys = None, []
-    if args.legend:
+    if args.legend and not empty:
         keys = shown_keys(collection, styles, result_mod.RIDGE_TYPES, scene_result.TYPE_KEY)
         legend = Legend(bpy, keys, framing, drawn_points(result, collection,
                                                          scene_result.TYPE_KEY), range(len(paths)))
@@ -738,6 +740,9 @@ def run(argv):
     shown = (f"{int(result_mod.shown_ridges(result, filters).sum())} of {result.ridge_count} "
              f"ridges and {int(result_mod.kept_umbilics(result, filters).sum())} of "
              f"{len(result.umbilic_position)} umbilics shown")
+    if empty:
+        reason = f" ({result.notices[-1]})" if result.notices else ""
+        shown = f"no ridges and no umbilics{reason}"
     print(f"ridges batch: {shown}; "
           f"up {up} ({why}); framed on {framed}; {key}extraction {extract_seconds:.1f} s, "
           f"rendering {time.perf_counter() - t1:.1f} s; wrote {', '.join(paths)} and {json_path}",

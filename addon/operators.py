@@ -91,11 +91,16 @@ class RIDGES_OT_extract(bpy.types.Operator):
             for notice in result.notices:
                 self.report({"INFO"}, "Ridges: " + notice)
             if result.ridge_count == 0 and len(result.umbilic_position) == 0:
-                # Nothing to show: a message and no empty objects; an earlier result of the
-                # source goes (it is not what these settings give).
-                scene_result.remove(started.source_name)
                 why = f" ({result.notices[-1]})" if result.notices else ""
                 self.report({"WARNING"}, f"Ridges: no ridges and no umbilics found{why}")
+                if started.from_object or not len(result.surface_vertices):
+                    # Nothing to show: a message and no empty objects; an earlier result of
+                    # the source goes (it is not what these settings give).
+                    scene_result.remove(started.source_name)
+                else:
+                    # A file or a polynomial has no object in the scene: its surface is what
+                    # there is to see (a batch render of a sphere shows the sphere).
+                    _add_result(context, started, result)
                 return {"FINISHED"}
             _add_result(context, started, result)
             self.report({"INFO"}, _summary(result, context.scene.ridges.filters()))

@@ -480,6 +480,30 @@ class AddonTest(unittest.TestCase):
         self.assertEqual(scene_snapshot(), before)
         self.assertIsNone(self.scene_result.source_collection(obj.name))
 
+    def test_empty_result_of_a_polynomial_shows_its_surface(self):
+        # A polynomial or a file has no object in the scene: with no ridges its surface, when
+        # asked for, is added alone (what a batch render of a sphere shows), with the message.
+        s = bpy.context.scene.ridges
+        sphere = dict(polynomial="x^2+y^2+z^2-1", box=(-2, 2, -2, 2, -2, 2))
+        before = scene_snapshot()
+        self.assertEqual(bpy.ops.ridges.extract(**sphere), {"FINISHED"})
+        self.assertEqual(scene_snapshot(), before, "no surface asked for: nothing to add")
+        s.surface_mesh = True
+        try:
+            self.assertEqual(bpy.ops.ridges.extract(**sphere), {"FINISHED"})
+        finally:
+            s.surface_mesh = False
+        collection = self.scene_result.source_collection("polynomial")
+        self.assertIsNotNone(collection)
+        try:
+            kinds = {o.get(self.scene_result.TYPE_KEY): o for o in collection.objects}
+            self.assertIn("surface", kinds)
+            self.assertGreater(len(kinds.pop("surface").data.vertices), 1000)
+            for kind, obj in kinds.items():
+                self.assertEqual(len(obj.data.vertices), 0, kind)
+        finally:
+            self.scene_result.remove("polynomial")
+
     def test_extracting_again_replaces_the_result(self):
         obj = ellipsoid_object("EllipsoidAgain")
         self.extract(obj)

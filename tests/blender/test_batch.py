@@ -201,12 +201,22 @@ class BatchTest(unittest.TestCase):
             r = run_batch(script, ELLIPSOID + ["--out", out, "--no-such-option"])
             self.assertNotEqual(r.returncode, 0)
             self.assertIn("unrecognized arguments: --no-such-option", r.stderr)
-            # A sphere is umbilic everywhere: nothing to extract.
-            r = run_batch(script, ["--polynomial", "x^2+y^2+z^2-1", "--box", "-2", "2", "-2",
-                                   "2", "-2", "2", "--out", out])
-            self.assertNotEqual(r.returncode, 0)
-            self.assertIn("ridges batch: error: nothing extracted", r.stderr)
             self.assertFalse(os.path.exists(out))
+
+    def test_a_surface_without_ridges_is_rendered_and_says_why(self):
+        # A sphere is umbilic everywhere: no ridges, which is its answer, not an error; the
+        # picture shows the sphere (it exited 1 without one until session 23).
+        script = os.path.join(ROOT, "addon", "batch.py")
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "sphere.png")
+            r = run_batch(script, ["--polynomial", "x^2+y^2+z^2-1", "--box", "-2", "2", "-2",
+                                   "2", "-2", "2", "--out", out, "--width", "64", "--height",
+                                   "48", "--legend"])
+            self.assertEqual(r.returncode, 0, r.stderr[-2000:])
+            self.assertIn("ridges batch: no ridges and no umbilics (non-generic surface", r.stdout)
+            width, height, rows = read_png(out)
+            self.assertEqual((width, height), (64, 48))
+            self.assertNotEqual(rows[24][32], rows[2][2], "no sphere in the middle")
 
 
 class FigureTest(unittest.TestCase):
