@@ -238,6 +238,60 @@ TEST(VolumeNoise, ConfidenceKeepsTheTrueRidgesOfANoisyScan) {
   EXPECT_EQ(kept.umbilics_spurious, 0u);
 }
 
+// The ellipsoid scanned with ten times that noise: 10 umbilics, all below confidence 0.5 (the
+// 4 true ones too), and 67 ridge ends at them. Those ends cut ridges where they pass them; now
+// weak umbilics neither end nor start ridges (they are still reported), no ridge ends at one,
+// and what the default threshold shows is no less on the true ridges. (The CT head, where
+// noise umbilics lie a few voxels apart, is where it shows: README, Volumes.)
+TEST(VolumeNoise, NoiseUmbilicsDoNotCutTheTrueRidges) {
+  const test::EllipsoidRidges truth(3, 2, 1);
+  const DenseGrid noisy = ellipsoid_volume(0.15, 3e-3, 9);
+  const test::TempDir tmp;
+  SourceSpec spec;
+  spec.iso = 0;
+  test::write_raw_volume(noisy, tmp.file("ellipsoid_scan.raw"), spec);
+  const LoadedSource source = load_source(spec);
+  ExtractionResult r[2];
+  test::EllipsoidMatch m[2];
+  for (int old = 0; old < 2; ++old) {
+    ExtractionOptions o;
+    o.min_confidence = 0;  // every ridge and umbilic reported
+    if (old) o.ending_umbilic_confidence = 0;
+    r[old] = extract_ridges(source.surface, options_for_source(o, source));
+    to_world(r[old], nullptr, source.world_from_field, std::nullopt);
+    ExtractionResult shown = r[old];
+    std::erase_if(shown.ridges, [](const Ridge& x) { return x.confidence < 0.5; });
+    std::erase_if(shown.umbilics, [](const Umbilic& u) { return u.confidence < 0.5; });
+    m[old] = truth.match(shown);
+  }
+  std::size_t umbilics_below = 0;
+  for (const Umbilic& u : r[0].umbilics) umbilics_below += u.confidence < 0.5;
+  std::size_t ends_at_weak[2] = {0, 0};
+  for (int old = 0; old < 2; ++old)
+    for (const Ridge& x : r[old].ridges)
+      for (int e = 0; e < 2; ++e) {
+        if (x.ends[e] != EndReason::Umbilic) continue;
+        const Vec3 p = e == 0 ? x.points.front() : x.points.back();
+        for (const Umbilic& u : r[old].umbilics)
+          if (norm(u.position - p) < 1e-9 && u.confidence < 0.5) ++ends_at_weak[old];
+      }
+  std::printf(
+      "noisy scan: %zu umbilics, %zu below 0.5; ridge ends at them %zu (before: %zu); ridges "
+      "%zu (before %zu), shown %zu (%zu), true max ridges covered %.3f (%.3f), on the truth "
+      "%.3f (%.3f)\n",
+      r[0].umbilics.size(), umbilics_below, ends_at_weak[0], ends_at_weak[1], r[0].ridges.size(),
+      r[1].ridges.size(), m[0].ridges, m[1].ridges, m[0].covered[0], m[1].covered[0],
+      m[0].length_on[0], m[1].length_on[0]);
+  EXPECT_EQ(r[0].umbilics.size(), r[1].umbilics.size()) << "the same umbilics are reported";
+  EXPECT_GE(umbilics_below, 5u);
+  EXPECT_GE(ends_at_weak[1], 20u) << "the weak umbilics ended ridges before";
+  EXPECT_EQ(ends_at_weak[0], 0u);
+  EXPECT_LT(r[0].ridges.size(), r[1].ridges.size());
+  EXPECT_LE(m[0].ridges, m[1].ridges);
+  EXPECT_GE(m[0].covered[0], m[1].covered[0] - 0.02);
+  EXPECT_GE(m[0].length_on[0], m[1].length_on[0] - 0.02);
+}
+
 // load_source measures the noise at the smoothing's width under --scale: a scan whose noise
 // is correlated says so and weighs its ridges against more noise; white noise does not.
 TEST(VolumeNoise, ScaledScansMeasureCorrelatedNoiseAtTheSmoothingsWidth) {

@@ -159,18 +159,22 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   if (!generic.non_generic || generic.trace[0] || generic.trace[1])
     umbilics = find_umbilics(surface, seeds.umbilics, plan.umbilics,
                              control.part(kUmbilicsStart, kTracingStart));
-  stats.seeds["umbilic-ray"] = static_cast<long long>(umbilics.rays.size());
   stats.seeds["umbilic"] = static_cast<long long>(umbilics.umbilics.size());
   timer.stage("umbilics");
 
+  // Umbilics the noise could make neither end ridges nor start them
+  // (ExtractionOptions::ending_umbilic_confidence).
+  stats.umbilics_off_input = assess_umbilics(umbilics.umbilics, model);
+  const UmbilicStageResult ending = confident_umbilics(umbilics, options.ending_umbilic_confidence);
+  stats.seeds["umbilic-ray"] = static_cast<long long>(ending.rays.size());
   control.report("tracing", kTracingStart);
   plan.tracing.confidence = model;
   // Half the filter: a ridge shown is above it on average, so it has points above half of it,
   // and seeds there (camel: tracing 2.16 -> 1.38 s, 99.4-100 % of the ridge length the same; at
   // 0.8 of the filter 99.2 %, 1.29 s).
   plan.tracing.skip_seeds_below = 0.5 * options.min_confidence;
-  TracingResult traced = trace_ridges(surface, seeds, umbilics, plan.tracing,
-                                      control.part(kTracingStart, kTracingEnd));
+  TracingResult traced =
+      trace_ridges(surface, seeds, ending, plan.tracing, control.part(kTracingStart, kTracingEnd));
   stats.seeds["critical-point"] = traced.critical_points;
   stats.seeds["crossing"] = traced.crossings;
   stats.seeds_dropped = traced.dropped;
@@ -183,7 +187,6 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
 
   for (std::vector<Ridge>& ridges : traced.ridges)
     stats.ridges_off_input += assess_ridges(ridges, model, plan.diagonal);
-  stats.umbilics_off_input = assess_umbilics(umbilics.umbilics, model);
   if (stats.ridges_off_input + stats.umbilics_off_input > 0) {
     char radius[32];
     std::snprintf(radius, sizeof radius, "%.3g", options.input->radius());

@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <cmath>
+#include <cstdint>
 #include <optional>
 
 #include "ridges/extract/umbilic_geometry.hpp"
@@ -60,6 +61,23 @@ UmbilicStageResult find_umbilics(const Surface& s, const std::vector<Vec3>& cand
     }
   });
   for (const auto& list : rays_of) out.rays.insert(out.rays.end(), list.begin(), list.end());
+  return out;
+}
+
+UmbilicStageResult confident_umbilics(const UmbilicStageResult& all, double min_confidence) {
+  if (min_confidence <= 0) return all;
+  UmbilicStageResult out;
+  std::vector<std::size_t> index(all.umbilics.size(), SIZE_MAX);
+  for (std::size_t i = 0; i < all.umbilics.size(); ++i)
+    if (all.umbilics[i].confidence >= min_confidence) {
+      index[i] = out.umbilics.size();
+      out.umbilics.push_back(all.umbilics[i]);
+    }
+  for (const UmbilicRaySeed& ray : all.rays)
+    if (index[ray.umbilic] != SIZE_MAX) {
+      out.rays.push_back(ray);
+      out.rays.back().umbilic = index[ray.umbilic];
+    }
   return out;
 }
 

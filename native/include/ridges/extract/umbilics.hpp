@@ -36,4 +36,8 @@ struct UmbilicStageResult {
 UmbilicStageResult find_umbilics(const Surface& s, const std::vector<Vec3>& candidates,
                                  const UmbilicOptions& options, const RunControl& control);
 
+// The umbilics of at least `min_confidence` (Umbilic::confidence, set by assess_umbilics) and
+// their rays, renumbered: the ones the tracer ends ridges at and starts them from. 0: all.
+UmbilicStageResult confident_umbilics(const UmbilicStageResult& all, double min_confidence);
+
 }  // namespace ridges
