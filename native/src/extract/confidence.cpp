@@ -173,14 +173,17 @@ long long assess_ridges(std::vector<Ridge>& ridges, const ConfidenceModel& model
   return std::count(off.begin(), off.end(), 1);
 }
 
+double ConfidenceModel::umbilic_confidence(const Umbilic& u) const {
+  if (exact()) return 1;
+  return confidence_of(u.cubic * u.isolation / third_derivative_noise());
+}
+
 long long assess_umbilics(std::vector<Umbilic>& umbilics, const ConfidenceModel& model) {
-  const bool exact = model.exact();
-  const double sigma = exact ? 0.0 : model.third_derivative_noise();
   long long off_input = 0;
   for (Umbilic& u : umbilics) {
     const double on = model.on_input(u.position);
     off_input += on == 0;
-    u.confidence = on * (exact ? 1.0 : confidence_of(u.cubic * u.isolation / sigma));
+    u.confidence = on * model.umbilic_confidence(u);
   }
   return off_input;
 }

@@ -163,9 +163,11 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   timer.stage("umbilics");
 
   // Umbilics the noise could make neither end ridges nor start them
-  // (ExtractionOptions::ending_umbilic_confidence).
-  stats.umbilics_off_input = assess_umbilics(umbilics.umbilics, model);
-  const UmbilicStageResult ending = confident_umbilics(umbilics, options.ending_umbilic_confidence);
+  // (ExtractionOptions::ending_umbilic_confidence). Those off the input do: they are the fit's
+  // (a rounded corner's), and their rays lead onto the input (tracing.cpp).
+  const UmbilicStageResult ending = umbilics_where(umbilics, [&](const Umbilic& u) {
+    return model.umbilic_confidence(u) >= options.ending_umbilic_confidence;
+  });
   stats.seeds["umbilic-ray"] = static_cast<long long>(ending.rays.size());
   control.report("tracing", kTracingStart);
   plan.tracing.confidence = model;
@@ -187,6 +189,7 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
 
   for (std::vector<Ridge>& ridges : traced.ridges)
     stats.ridges_off_input += assess_ridges(ridges, model, plan.diagonal);
+  stats.umbilics_off_input = assess_umbilics(umbilics.umbilics, model);
   if (stats.ridges_off_input + stats.umbilics_off_input > 0) {
     char radius[32];
     std::snprintf(radius, sizeof radius, "%.3g", options.input->radius());

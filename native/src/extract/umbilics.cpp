@@ -64,12 +64,12 @@ UmbilicStageResult find_umbilics(const Surface& s, const std::vector<Vec3>& cand
   return out;
 }
 
-UmbilicStageResult confident_umbilics(const UmbilicStageResult& all, double min_confidence) {
-  if (min_confidence <= 0) return all;
+UmbilicStageResult umbilics_where(const UmbilicStageResult& all,
+                                  const std::function<bool(const Umbilic&)>& keep) {
   UmbilicStageResult out;
   std::vector<std::size_t> index(all.umbilics.size(), SIZE_MAX);
   for (std::size_t i = 0; i < all.umbilics.size(); ++i)
-    if (all.umbilics[i].confidence >= min_confidence) {
+    if (keep(all.umbilics[i])) {
       index[i] = out.umbilics.size();
       out.umbilics.push_back(all.umbilics[i]);
     }

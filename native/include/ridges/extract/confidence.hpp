@@ -61,6 +61,9 @@ struct ConfidenceModel {
   double phi_slope_noise(double k) const;
   // A ridge point's: that of |grad_S phi| times that of |k1 - k2|; 1 for an exact surface.
   double point_confidence(double phi_slope, double separation, double k) const;
+  // An umbilic's against the noise alone: that of its cubic's |b| times its isolation
+  // (umbilic_geometry.hpp); 1 for an exact surface. Umbilic::confidence is this times on_input.
+  double umbilic_confidence(const Umbilic& u) const;
   // 0 where the surface is farther from the input than `input` allows, or nearer its boundary,
   // else 1.
   double on_input(Vec3 p) const;

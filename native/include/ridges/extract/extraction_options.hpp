@@ -45,7 +45,8 @@ struct ExtractionOptions {
   std::shared_ptr<const InputProximity> input;
   // Ridges and umbilics below this confidence (0..1) are dropped. 0 keeps everything.
   double min_confidence = 0;
-  // Umbilics below this confidence neither end ridges nor start them (they are still reported,
+  // Umbilics below this confidence against the noise (ConfidenceModel::umbilic_confidence: one
+  // off the input counts as on it here) neither end ridges nor start them (they are reported,
   // with their confidence, for min_confidence to keep or drop): what the noise makes cut true
   // crests where they pass (the CT head's 17,930 umbilics, 95 % of them below 0.5, cut its
   // crests into pieces 5.6 mm long, median). Exact surfaces' umbilics have confidence 1. 0:

@@ -2,6 +2,8 @@
 // (merged, index, kind, ridge count) with the seeds of the ridges that leave each of them.
 #pragma once
 
+#include <functional>
+
 #include <vector>
 
 #include "ridges/extract/extraction_result.hpp"
@@ -36,8 +38,9 @@ struct UmbilicStageResult {
 UmbilicStageResult find_umbilics(const Surface& s, const std::vector<Vec3>& candidates,
                                  const UmbilicOptions& options, const RunControl& control);
 
-// The umbilics of at least `min_confidence` (Umbilic::confidence, set by assess_umbilics) and
-// their rays, renumbered: the ones the tracer ends ridges at and starts them from. 0: all.
-UmbilicStageResult confident_umbilics(const UmbilicStageResult& all, double min_confidence);
+// The umbilics `keep` accepts and their rays, renumbered (the ones the tracer is to end ridges
+// at and start them from).
+UmbilicStageResult umbilics_where(const UmbilicStageResult& all,
+                                  const std::function<bool(const Umbilic&)>& keep);
 
 }  // namespace ridges
