@@ -704,6 +704,8 @@ def run(argv):
     if result is None:
         raise BatchError("nothing extracted: no ridges, no umbilics and no surface")
     empty = result.ridge_count == 0 and len(result.umbilic_position) == 0
+    if empty and args.no_surface:
+        raise BatchError("nothing to render: no ridges, no umbilics, and --no-surface")
     for obj in collection.objects:
         if obj.get(scene_result.TYPE_KEY) == "surface":
             obj.hide_render = obj.hide_viewport = args.no_surface

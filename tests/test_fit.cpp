@@ -228,6 +228,22 @@ TEST(MeshMeasures, NoiseSeesJitterNotCurvatureOrSampling) {
   MeshMeasures sheet = exact;
   sheet.encloses = false;
   EXPECT_EQ(sheet.typical_curvature(), exact.mean_curvature);
+  // A flat sheet of unit edges, jittered by 0.01: its ring-averaged umbrella curvature is
+  // 0.0033 rms of noise alone, which is taken off (the jitter is measured).
+  TriangleMesh flat;
+  const int side = 100;
+  std::normal_distribution<double> dz(0, 0.01);
+  for (int j = 0; j < side; ++j)
+    for (int i = 0; i < side; ++i)
+      flat.xyz.insert(flat.xyz.end(), {float(i), float(j), float(dz(rng))});
+  for (int j = 0; j + 1 < side; ++j)
+    for (int i = 0; i + 1 < side; ++i) {
+      const int a = j * side + i, b = a + 1, c = a + side, d = c + 1;
+      flat.faces.insert(flat.faces.end(), {a, b, d, a, d, c});
+    }
+  const MeshMeasures plane = measure_mesh(vertices_of(flat), test::triangles_of(flat));
+  EXPECT_NEAR(plane.noise, 0.01, 0.002);
+  EXPECT_LT(plane.mean_curvature, 0.0015) << "the jitter's own curvature is taken off";
   EXPECT_LT(exact.noise, 2e-4) << "vertices on the sphere";
   EXPECT_NEAR(noisy.noise, 1e-3, 4e-4) << "white jitter of 1e-3";
 }

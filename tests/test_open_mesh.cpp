@@ -297,6 +297,10 @@ TEST(MeshFit, ATerrainGetsTheRidgesOfItsPolynomial) {
                  L = trial.plain.options.feature_scale;
     // Within a feature of the rim the field holds the sheet from one side only (hidden there).
     const double inner = kTerrainHalf - L;
+    ASSERT_GT(inner, 0.5 * kTerrainHalf) << "the feature scale leaves no inside to measure";
+    EXPECT_TRUE(
+        std::any_of(trial.plain.notices.begin(), trial.plain.notices.end(),
+                    [](const auto& s) { return s.find("open sheet") != std::string::npos; }));
     const auto inside = [inner](Vec3 p) { return std::abs(p.x) < inner && std::abs(p.y) < inner; };
     const test::RidgeAgreement a = test::agreement(r, exact, 0.005 * diagonal, inside);
     std::size_t umbilics_near = 0;
@@ -314,6 +318,8 @@ TEST(MeshFit, ATerrainGetsTheRidgesOfItsPolynomial) {
         trial.agreement.share[0][1], trial.agreement.share[1][0], trial.agreement.share[1][1]);
     EXPECT_LE(r.ridges.size(), 2 * exact.ridges.size());
     for (int k = 0; k < 2; ++k) {
+      EXPECT_GT(a.length[k][0], 0.5) << n << (k ? " min" : " max") << " ridges inside";
+      EXPECT_GT(a.length[k][1], 0.5) << n << (k ? " min" : " max") << " exact ridges inside";
       EXPECT_GE(a.share[k][0], 0.95) << n << (k ? " min" : " max") << " ridges on the truth";
       EXPECT_GE(a.share[k][1], 0.95) << n << (k ? " min" : " max") << " truth covered";
       for (int d = 0; d < 2; ++d)

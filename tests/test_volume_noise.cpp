@@ -264,6 +264,9 @@ TEST(VolumeNoise, NoiseUmbilicsDoNotCutTheTrueRidges) {
     std::erase_if(shown.umbilics, [](const Umbilic& u) { return u.confidence < 0.5; });
     m[old] = truth.match(shown);
   }
+  // A volume has no input band, so Umbilic::confidence is the noise's alone here (the one the
+  // tracer is given umbilics by). The next two hold by the design of extract_ridges; they fail
+  // if the tracer is handed every umbilic, or the umbilic stage reads the option.
   std::size_t umbilics_below = 0;
   for (const Umbilic& u : r[0].umbilics) umbilics_below += u.confidence < 0.5;
   std::size_t ends_at_weak[2] = {0, 0};

@@ -94,7 +94,8 @@ TracingResult trace_ridges(const Surface& s, const SeedSet& seeds,
       // A corrected point farther than the bracket from the guess is dropped, so one whose guess
       // lies well within an umbilic's radius is dropped whatever the corrector does: skip it (on
       // the CT head 250,000 of the 281,000 crossing seeds corrected were dropped as near an
-      // umbilic; its 17,932 umbilics' radii cover most of the skull).
+      // umbilic while all its 17,932 umbilics were here, their radii covering most of the
+      // skull; since the weak ones are not, ExtractionOptions::ending_umbilic_confidence).
       if (bracket < umbilic_radius &&
           near_umbilic(guess, (umbilic_radius - bracket) * (1 - 1e-9))) {
         ++dropped[c];

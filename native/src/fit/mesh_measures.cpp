@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 namespace ridges {
@@ -96,36 +95,36 @@ MeshMeasures measure_mesh(const std::vector<Vec3>& vertices,
     ++count;
   }
   const double jitter = count ? std::sqrt(sum / count) / kWhiteNoiseGain : 0.0;
-  // The umbrella's normal part is about -H e^2 / 2 (H the mean curvature), so H = -2 height.
-  // Boundary vertices' rings are one-sided: their umbrellas lean into the mesh.
-  std::vector<std::pair<std::int32_t, std::int32_t>> half_edges;
-  half_edges.reserve(3 * triangles.size());
+  // The umbrella's normal part is about -H e^2 / 2 (H the mean curvature, positive where the
+  // outward normals diverge), so H = -2 height (squared here). Boundary vertices' rings are
+  // one-sided (their umbrellas lean into the mesh): a vertex is inner where its triangles close a
+  // fan (as many as its neighbours). The jitter adds kJitterCurvature jitter / e^2 to the
+  // ring-averaged H in quadrature (a regular mesh of white noise, measured): taken off, so a noisy
+  // sheet's curvature, and with it its scale, does not follow its noise.
+  constexpr double kJitterCurvature = 0.44;
+  std::vector<std::int32_t> fan(nv, 0);
   for (const auto& t : triangles)
-    for (int k = 0; k < 3; ++k) half_edges.push_back(std::minmax(t[k], t[(k + 1) % 3]));
-  std::sort(half_edges.begin(), half_edges.end());
-  std::vector<std::uint8_t> boundary(nv, 0);
-  for (std::size_t i = 0; i < half_edges.size();) {
-    std::size_t j = i;
-    while (j < half_edges.size() && half_edges[j] == half_edges[i]) ++j;
-    if (j - i == 1) boundary[half_edges[i].first] = boundary[half_edges[i].second] = 1;
-    i = j;
-  }
-  double h2 = 0;
+    for (int k = 0; k < 3; ++k) ++fan[t[k]];
+  const auto inner_vertex = [&](std::size_t v) {
+    return valid[v] && fan[v] == static_cast<std::int32_t>(ring[v].size());
+  };
+  double h2 = 0, noise2 = 0;
   std::size_t inner = 0;
   for (std::size_t v = 0; v < nv; ++v) {
-    if (!valid[v] || boundary[v]) continue;
+    if (!inner_vertex(v)) continue;
     double mean = height[v];
     std::size_t n = 1;
     for (std::int32_t u : ring[v])
-      if (valid[u] && !boundary[u]) {
+      if (inner_vertex(u)) {
         mean += height[u];
         ++n;
       }
-    const double h = 2 * mean / n;
+    const double h = 2 * mean / n, jittered = kJitterCurvature * jitter / edge2[v];
     h2 += h * h;
+    noise2 += jittered * jittered;
     ++inner;
   }
-  m.mean_curvature = inner ? std::sqrt(h2 / inner) : 0.0;
+  m.mean_curvature = inner ? std::sqrt(std::max(0.0, h2 - noise2) / inner) : 0.0;
   m.noise = std::hypot(jitter, facet_count ? std::sqrt(facet2 / facet_count) : 0.0);
   return m;
 }

@@ -114,6 +114,7 @@ Json parameters_json(const RunResult& run) {
               {"sample_spacing", e.sample_spacing},
               {"noise", e.noise},
               {"min_confidence", e.min_confidence},
+              {"ending_umbilic_confidence", e.ending_umbilic_confidence},
               {"threads", run.result.stats.threads}};
 }
 

@@ -22,12 +22,14 @@ struct MeshMeasures {
   // about e^2 k / 32.
   double noise = 0;
   // Rms of the mean curvature the umbrella heights give (each averaged over its ring, which
-  // leaves smooth curvature and cuts jitter), over vertices off the boundary.
+  // leaves smooth curvature and cuts jitter; what jitter is left taken off), over vertices off
+  // the boundary.
   double mean_curvature = 0;
+  // Whether the mesh encloses something (the caller knows; measure_mesh leaves it true).
+  bool encloses = true;
   // A typical curvature: area / (3 |volume|), exact for a sphere, for a mesh that encloses
   // something; mean_curvature for one that does not (an open sheet: its volume about any point
   // means nothing, and a terrain symmetric about its centre has none at all).
-  bool encloses = true;
   double typical_curvature() const;
 };
 
