@@ -41,6 +41,7 @@ class Params(ctypes.Structure):
         ("smoothing", ctypes.c_int),
         ("scale", ctypes.c_double),
         ("min_confidence", ctypes.c_double),
+        ("seed_confidence", ctypes.c_double),
     ]
 
 

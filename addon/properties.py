@@ -100,7 +100,8 @@ class RidgesSettings(bpy.types.PropertyGroup):
         name="Min Confidence", default=0.5, min=0.0, max=1.0, update=_redraw, subtype="FACTOR",
         description="Hide ridges and umbilics that stand out of the sampling's noise less than "
                     "this: 0.5 hides what noise at the feature scale could make, 0 shows "
-                    "everything (exact surfaces have confidence 1)")
+                    "everything (exact surfaces have confidence 1). Ridges with no point above "
+                    "half of it when extracting are not traced: extract again after lowering it")
     thickness: FloatProperty(name="Thickness", default=styles.DEFAULT_THICKNESS, min=0.0,
                              max=0.05, precision=4, step=0.01, update=_redraw,
                              description="Curve radius as a fraction of the domain diagonal "
@@ -133,6 +134,9 @@ class RidgesSettings(bpy.types.PropertyGroup):
             threads=preferences.threads(),
             smoothing=self.smoothing,
             surface_mesh=1 if self.surface_mesh else 0,
+            # Everything traced is kept for the live filter; seeds below half of it start no
+            # ridge (what the CLI does at --min-confidence: the CT head 57 s -> 12 s).
+            seed_confidence=0.5 * self.min_confidence,
         )
 
 

@@ -107,6 +107,7 @@ static void test_polynomial_job(void) {
   const double box[6] = {-3.3, 3.3, -3.3, 3.3, -3.3, 3.3};
   ridges_params p;
   ridges_params_init(&p);
+  CHECK(p.seed_confidence < 0); /* half of min_confidence, as the CLI */
   p.surface_mesh = 1;
   ridges_job* job = NULL;
   CHECK(ridges_job_start_polynomial("x^2/9+y^2/4+z^2-1", box, &p, &job) == RIDGES_OK);
@@ -372,6 +373,10 @@ static void test_bad_jobs(void) {
   ridges_params_init(&p);
   p.resolution = 1;
   CHECK(ridges_job_start_file("x.obj", NULL, NULL, &p, &job) == RIDGES_ERROR);
+  ridges_params_init(&p);
+  p.seed_confidence = 2;
+  CHECK(ridges_job_start_polynomial("x^2+y^2+z^2-4", box, &p, &job) == RIDGES_ERROR);
+  CHECK(strstr(ridges_last_error(), "seed_confidence") != NULL);
   CHECK(ridges_job_start_file("/nonexistent/volume.vdb", "", NULL, NULL, &job) == RIDGES_OK);
   CHECK(failed_with(job, "/nonexistent/volume.vdb"));
   CHECK(ridges_job_start_file("", NULL, NULL, NULL, &job) == RIDGES_ERROR);

@@ -295,6 +295,39 @@ TEST(VolumeNoise, NoiseUmbilicsDoNotCutTheTrueRidges) {
   EXPECT_GE(m[0].length_on[0], m[1].length_on[0] - 0.02);
 }
 
+// A front end that keeps everything for a filter of its own (the add-on: min_confidence 0) and
+// asks seeds to stand out by half of what it shows traces what the CLI traces at that filter:
+// what it then shows is the CLI's result, ridge for ridge; without seed_confidence it traces
+// every seed.
+TEST(VolumeNoise, SeedConfidenceTracesWhatTheFilterShows) {
+  const DenseGrid noisy = ellipsoid_volume(0.15, 3e-4, 9);
+  const test::TempDir tmp;
+  SourceSpec spec;
+  spec.iso = 0;
+  test::write_raw_volume(noisy, tmp.file("ellipsoid_scan.raw"), spec);
+  const LoadedSource source = load_source(spec);
+  ExtractionOptions cli, addon, every;
+  cli.min_confidence = 0.5;
+  addon.seed_confidence = 0.25;
+  const ExtractionResult a = extract_ridges(source.surface, options_for_source(cli, source));
+  const ExtractionResult b = extract_ridges(source.surface, options_for_source(addon, source));
+  const ExtractionResult c = extract_ridges(source.surface, options_for_source(every, source));
+  std::vector<double> shown[2];
+  for (const Ridge& r : a.ridges) shown[0].push_back(r.length);
+  for (const Ridge& r : b.ridges)
+    if (r.confidence >= 0.5) shown[1].push_back(r.length);
+  std::printf(
+      "seed confidence: CLI %zu ridges shown; add-on %zu traced, %zu shown; all seeds %zu\n",
+      a.ridges.size(), b.ridges.size(), shown[1].size(), c.ridges.size());
+  std::sort(shown[0].begin(), shown[0].end());
+  std::sort(shown[1].begin(), shown[1].end());
+  EXPECT_EQ(shown[0], shown[1]);
+  EXPECT_EQ(b.stats.seeds_below_confidence, a.stats.seeds_below_confidence);
+  EXPECT_GT(b.stats.seeds_below_confidence, 0);
+  EXPECT_EQ(c.stats.seeds_below_confidence, 0);
+  EXPECT_LT(b.ridges.size(), c.ridges.size());
+}
+
 // load_source measures the noise at the smoothing's width under --scale: a scan whose noise
 // is correlated says so and weighs its ridges against more noise; white noise does not.
 TEST(VolumeNoise, ScaledScansMeasureCorrelatedNoiseAtTheSmoothingsWidth) {

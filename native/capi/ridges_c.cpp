@@ -89,6 +89,7 @@ ridges::RunRequest request_from(const ridges_params& p, ridges::SourceSpec spec)
   e.min_strength = p.min_strength;
   e.threads = p.threads;
   e.min_confidence = p.min_confidence;
+  e.seed_confidence = p.seed_confidence;
   if (p.flat_curvature >= 0) r.flat_curvature = p.flat_curvature;
   r.surface_mesh = p.surface_mesh != 0;
   return r;
@@ -273,6 +274,7 @@ void ridges_params_init(ridges_params* p) {
   p->smoothing = s.smoothing;
   p->scale = s.scale;
   p->min_confidence = e.min_confidence;
+  p->seed_confidence = e.seed_confidence;
 }
 
 int ridges_job_start_mesh(const float* xyz, size_t vertex_count, const int* triangles,

@@ -100,6 +100,10 @@ typedef struct ridges_params {
   int smoothing;         /* points, shells: Gaussian passes on the distance (-1: automatic) */
   double scale;          /* feature scale in model units (closed meshes; 0: from the mesh) */
   double min_confidence; /* drop ridges and umbilics below this confidence, 0..1 (0: keep all) */
+  /* Seeds below this confidence start no ridge, 0..1; < 0: half of min_confidence. A caller that
+   * keeps everything for a filter of its own (min_confidence 0) and shows what is above C traces
+   * about as much as needed with C / 2. */
+  double seed_confidence;
 } ridges_params;
 
 RIDGES_API void ridges_params_init(ridges_params* params);

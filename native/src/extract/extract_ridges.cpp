@@ -178,7 +178,8 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   // Half the filter: a ridge shown is above it on average, so it has points above half of it,
   // and seeds there (camel: tracing 2.16 -> 1.38 s, 99.4-100 % of the ridge length the same; at
   // 0.8 of the filter 99.2 %, 1.29 s).
-  plan.tracing.skip_seeds_below = 0.5 * options.min_confidence;
+  plan.tracing.skip_seeds_below =
+      options.seed_confidence >= 0 ? options.seed_confidence : 0.5 * options.min_confidence;
   TracingResult traced =
       trace_ridges(surface, seeds, ending, plan.tracing, control.part(kTracingStart, kTracingEnd));
   stats.seeds["critical-point"] = traced.critical_points;

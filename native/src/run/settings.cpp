@@ -31,6 +31,7 @@ const std::vector<SettingRange>& setting_ranges() {
       {"max_points_per_ridge", 2, 1e9},
       {"min_confidence", 0, 1},
       {"ending_umbilic_confidence", 0, 1},
+      {"seed_confidence", -1, 1},
       {"noise", 0, INFINITY},
       {"feature_scale", 0, INFINITY},
       {"slope_noise", 0, INFINITY},
@@ -81,6 +82,7 @@ void validate_extraction_options(const ExtractionOptions& o) {
   check("max_points_per_ridge", o.max_points_per_ridge);
   check("min_confidence", o.min_confidence);
   check("ending_umbilic_confidence", o.ending_umbilic_confidence);
+  check("seed_confidence", o.seed_confidence);
   check("noise", o.noise);
   check("feature_scale", o.feature_scale);
   check("slope_noise", o.slope_noise);

@@ -52,6 +52,12 @@ struct ExtractionOptions {
   // crests into pieces 5.6 mm long, median). Exact surfaces' umbilics have confidence 1. 0:
   // every umbilic ends the ridges that reach it.
   double ending_umbilic_confidence = 0.5;
+  // Seeds whose point confidence is below this start no ridge (a ridge shown is above the
+  // filter on average, so it has points above half of it, and seeds there); < 0: half of
+  // min_confidence. A caller that keeps everything for a filter of its own (the add-on's live
+  // one: min_confidence 0) sets half of what it shows: the CT head traced 83,962 ridges in 57 s
+  // for it, against the CLI's 10,491 in 12 s.
+  double seed_confidence = -1;
   int max_points_per_ridge = 200000;
   int threads = 0;  // 0: all cores
 };
