@@ -135,7 +135,7 @@ class RidgesSettings(bpy.types.PropertyGroup):
             smoothing=self.smoothing,
             surface_mesh=1 if self.surface_mesh else 0,
             # Everything traced is kept for the live filter; seeds below half of it start no
-            # ridge (what the CLI does at --min-confidence: the CT head 57 s -> 12 s).
+            # ridge, as the CLI's at --min-confidence (the CT head in Blender: 57 s -> 22.5 s).
             seed_confidence=0.5 * self.min_confidence,
         )
 

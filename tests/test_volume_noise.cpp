@@ -203,12 +203,17 @@ TEST(VolumeNoise, BlurKeepsLinesAndHonoursTheSpacing) {
 // what the default threshold keeps lies on the true max ridges (the z = 0 ellipse whole), with
 // the 4 umbilics and no other. The min ridges' phi slope is within the noise at this sampling
 // and most of them are hidden too. A clean scan keeps all 6 ridges: its noise is zero.
-ExtractionResult scan_ridges(const DenseGrid& g, double min_confidence, LoadedSource& source) {
+// The scan as the CLI reads it: written as a raw file and loaded, isovalue 0.
+LoadedSource load_scan(const DenseGrid& g) {
   const test::TempDir tmp;
   SourceSpec spec;
   spec.iso = 0;
   test::write_raw_volume(g, tmp.file("ellipsoid_scan.raw"), spec);
-  source = load_source(spec);
+  return load_source(spec);
+}
+
+ExtractionResult scan_ridges(const DenseGrid& g, double min_confidence, LoadedSource& source) {
+  source = load_scan(g);
   ExtractionOptions o;
   o.min_confidence = min_confidence;
   ExtractionResult r = extract_ridges(source.surface, options_for_source(o, source));
@@ -245,12 +250,7 @@ TEST(VolumeNoise, ConfidenceKeepsTheTrueRidgesOfANoisyScan) {
 // noise umbilics lie a few voxels apart, is where it shows: README, Volumes.)
 TEST(VolumeNoise, NoiseUmbilicsDoNotCutTheTrueRidges) {
   const test::EllipsoidRidges truth(3, 2, 1);
-  const DenseGrid noisy = ellipsoid_volume(0.15, 3e-3, 9);
-  const test::TempDir tmp;
-  SourceSpec spec;
-  spec.iso = 0;
-  test::write_raw_volume(noisy, tmp.file("ellipsoid_scan.raw"), spec);
-  const LoadedSource source = load_source(spec);
+  const LoadedSource source = load_scan(ellipsoid_volume(0.15, 3e-3, 9));
   ExtractionResult r[2];
   test::EllipsoidMatch m[2];
   for (int old = 0; old < 2; ++old) {
@@ -300,12 +300,7 @@ TEST(VolumeNoise, NoiseUmbilicsDoNotCutTheTrueRidges) {
 // what it then shows is the CLI's result, ridge for ridge; without seed_confidence it traces
 // every seed.
 TEST(VolumeNoise, SeedConfidenceTracesWhatTheFilterShows) {
-  const DenseGrid noisy = ellipsoid_volume(0.15, 3e-4, 9);
-  const test::TempDir tmp;
-  SourceSpec spec;
-  spec.iso = 0;
-  test::write_raw_volume(noisy, tmp.file("ellipsoid_scan.raw"), spec);
-  const LoadedSource source = load_source(spec);
+  const LoadedSource source = load_scan(ellipsoid_volume(0.15, 3e-4, 9));
   ExtractionOptions cli, addon, every;
   cli.min_confidence = 0.5;
   addon.seed_confidence = 0.25;

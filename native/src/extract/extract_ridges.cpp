@@ -165,13 +165,11 @@ ExtractionResult extract_ridges(const Surface& surface, const ExtractionOptions&
   // Umbilics the noise could make neither end ridges nor start them
   // (ExtractionOptions::ending_umbilic_confidence). Those off the input do: they are the fit's
   // (a rounded corner's), and their rays lead onto the input (tracing.cpp).
-  const UmbilicStageResult ending = options.ending_umbilic_confidence > 0
-                                        ? umbilics_where(umbilics,
-                                                         [&](const Umbilic& u) {
-                                                           return model.umbilic_confidence(u) >=
-                                                                  options.ending_umbilic_confidence;
-                                                         })
-                                        : umbilics;
+  const auto ends_ridges = [&](const Umbilic& u) {
+    return options.ending_umbilic_confidence <= 0 ||
+           model.umbilic_confidence(u) >= options.ending_umbilic_confidence;
+  };
+  const UmbilicStageResult ending = umbilics_where(umbilics, ends_ridges);
   stats.seeds["umbilic-ray"] = static_cast<long long>(ending.rays.size());
   control.report("tracing", kTracingStart);
   plan.tracing.confidence = model;
